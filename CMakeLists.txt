@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.10)
+project(skeleton_fusion)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib tf2_ros std_msgs sensor_msgs geometry_msgs visualization_msgs
+  message_filters message_generation)
+find_package(Eigen3 REQUIRED)
+
+add_message_files(FILES Skeleton.msg SkeletonArray.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES skeleton_fusion_core skeleton_fusion_ros
+  CATKIN_DEPENDS roscpp nodelet std_msgs sensor_msgs geometry_msgs message_runtime
+  DEPENDS EIGEN3)
+
+# --- Core: ROS-free. Only this package's headers and Eigen; links no catkin library. ---------
+add_library(skeleton_fusion_core
+  src/core/skeleton_model.cpp
+  src/core/pinhole_camera.cpp
+  src/core/binary_mask.cpp
+  src/core/silhouette_renderer.cpp
+  src/core/observation_model.cpp
+  src/core/dynamic_model.cpp
+  src/core/joint_kalman_filter.cpp
+  src/core/skeleton_kalman_filter.cpp
+  src/core/viterbi_smoother.cpp
+  src/core/hypotheses.cpp
+  src/core/fusion_engine.cpp
+  src/core/joint_error_stats.cpp
+  src/core/synthetic_scene.cpp)
+target_include_directories(skeleton_fusion_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(skeleton_fusion_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+
+# --- ROS layer: message conversions (the nodelets of later issues build on it). -------------
+add_library(skeleton_fusion_ros src/ros/conversions.cpp)
+target_include_directories(skeleton_fusion_ros PUBLIC include)
+target_include_directories(skeleton_fusion_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(skeleton_fusion_ros skeleton_fusion_core ${catkin_LIBRARIES})
+add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# --- Executables -----------------------------------------------------------------------------
+add_executable(fusion_demo src/tools/fusion_demo.cpp)
+target_link_libraries(fusion_demo skeleton_fusion_core)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_fusion test/bench/bench_fusion.cpp)
+  target_link_libraries(bench_fusion skeleton_fusion_core benchmark::benchmark)
+else()
+  message(WARNING "Google Benchmark (libbenchmark-dev) not found: bench_fusion is not built")
+endif()
+
+install(TARGETS skeleton_fusion_core skeleton_fusion_ros fusion_demo
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# --- Tests -------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  # Core unit tests: no master, no ROS libraries.
+  foreach(core_test
+      test_skeleton_model test_pinhole_camera test_binary_mask test_silhouette_renderer
+      test_observation_model test_dynamic_model test_joint_kalman_filter
+      test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
+      test_joint_error_stats test_synthetic_scene)
+    catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
+    target_link_libraries(${core_test} skeleton_fusion_core gtest_main)
+  endforeach()
+  # ROS layer unit test (message types, no master).
+  catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)
+  target_link_libraries(test_conversions skeleton_fusion_ros gtest_main)
+endif()

@@ -1,0 +1,132 @@
+// The fusion of one person, frame by frame (the paper's whole method, plus its baselines):
+// sensor skeletons (in the world frame) and user masks in, fused skeleton out.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "skeleton_fusion/core/binary_mask.h"
+#include "skeleton_fusion/core/dynamic_model.h"
+#include "skeleton_fusion/core/hypotheses.h"
+#include "skeleton_fusion/core/joint_kalman_filter.h"
+#include "skeleton_fusion/core/observation_model.h"
+#include "skeleton_fusion/core/pinhole_camera.h"
+#include "skeleton_fusion/core/skeleton_kalman_filter.h"
+#include "skeleton_fusion/core/skeleton_model.h"
+#include "skeleton_fusion/core/viterbi_smoother.h"
+
+namespace skeleton_fusion::core {
+
+// kalman0: order-0 Kalman "averager" of all sensors (baseline); kalman1: the order-1 filter
+// alone; viterbi_only: the trellis over the sensor skeletons; full: sensors + Kalman hypothesis
+// (the paper); full_mirror: full + the mirrored copy of every sensor skeleton.
+enum class FusionMethod { kKalman0, kKalman1, kViterbiOnly, kFull, kFullMirror };
+const std::vector<std::string>& fusionMethodNames();
+std::string fusionMethodName(FusionMethod method);
+// Throws std::invalid_argument naming the value and the accepted names.
+FusionMethod parseFusionMethod(const std::string& name);
+
+// Which filter output is the Kalman hypothesis of the trellis.
+enum class KalmanHypothesisSource { kUpdated, kPredicted };
+
+struct FusionParams {
+  FusionMethod method = FusionMethod::kFull;
+  int window = 10;  // M: frames of the Viterbi window
+  int lag = 5;      // frames behind the newest of the smoothed estimate, 0 <= lag < window
+  ObservationParams observation;       // mu, sigma of eq. 6
+  JointSigmas joint_speed_sigmas = defaultJointSpeedSigmas();  // eq. 7, m/s per axis
+  double sigma_scale = 1.0;            // multiplies every sigma_j
+  double dynamic_noise_floor = DynamicModel::kDefaultNoiseFloor;  // m, see dynamic_model.h
+  KalmanParams kalman;                 // section 3.6, gate included
+  KalmanHypothesisSource kalman_source = KalmanHypothesisSource::kUpdated;
+  int render_width = 160;  // masks wider than this are shrunk by an integer factor first
+  double max_gap = 1.0;        // s; a longer gap between frames re-initialises the state
+  double max_jump_back = 1.0;  // s; a stamp this much older than the last resets (bag loop)
+
+  // Empty when usable, else what is wrong, naming the value.
+  std::string validationError() const;
+};
+
+// One sensor's view of the person in this frame.
+struct SensorInput {
+  bool has_skeleton = false;
+  Skeleton skeleton;     // world frame
+  PinholeCamera camera;  // world -> optical pose; intrinsics at the mask's resolution
+  BinaryMask mask;       // this person's pixels; empty when the sensor gives none
+};
+
+struct FusionOutput {
+  bool valid = false;  // false when the frame was dropped or nothing saw the person
+  Skeleton skeleton;   // zero-lag estimate (end of the best path), per-joint confidence
+  HypothesisKind winner_kind = HypothesisKind::kSensor;
+  int winner_sensor = -1;
+  bool smoothed_valid = false;
+  Skeleton smoothed;  // fixed-lag estimate of the frame stamped smoothed_stamp
+  double smoothed_stamp = 0.0;
+  std::vector<std::string> warnings;  // what was wrong with this frame's input, and what was done
+};
+
+struct FusionStats {
+  long frames = 0;                 // frames processed
+  long dropped_stale = 0;          // stamp not after the last one
+  long resets = 0;                 // stamp jumped back by more than max_jump_back
+  long reinitialisations = 0;      // gap longer than max_gap
+  long invalid_joints = 0;         // NaN or infinite joints ignored
+  long clamped_confidences = 0;    // confidences outside 0..1
+  long rejected_masks = 0;         // masks whose size does not match the camera, or bad cameras
+  long rejected_skeletons = 0;     // skeletons behind their own camera
+  GateCounts gate;                 // Kalman measurement gate
+  std::array<long, kHypothesisKindCount> wins{};  // winning hypothesis kind per frame
+};
+
+class FusionEngine {
+ public:
+  // Throws std::invalid_argument when params are not usable.
+  explicit FusionEngine(const FusionParams& params = FusionParams());
+
+  // Fuses the frame captured at `stamp` (seconds). The number of sensors may change.
+  FusionOutput process(double stamp, const std::vector<SensorInput>& inputs);
+  void reset();
+
+  const FusionParams& params() const { return params_; }
+  // Live-tunable: observation, sigma scale, gate, lag (method and window need a new engine).
+  void setParams(const FusionParams& params);
+  const FusionStats& stats() const { return stats_; }
+
+ private:
+  struct TrellisFrame {
+    double stamp = 0.0;
+    std::vector<Hypothesis> hypotheses;
+  };
+
+  void reinitialise();
+  void sanitise(const std::vector<SensorInput>& inputs, std::vector<std::string>* warnings);
+  void prepareViews(std::vector<std::string>* warnings);
+  FusionOutput fuseWithTrellis(double stamp, FusionOutput output);
+
+  FusionParams params_;
+  ObservationModel observation_model_;
+  DynamicModel dynamic_model_;
+  SkeletonKalmanFilter kalman0_;
+  SkeletonKalmanFilter kalman1_;
+  ViterbiSmoother smoother_;
+  std::vector<TrellisFrame> history_;  // ring of `window` frames, in step with smoother_
+  int history_newest_ = -1;
+
+  bool has_last_stamp_ = false;
+  double last_stamp_ = 0.0;
+  bool has_last_output_ = false;
+  Skeleton last_output_;
+  FusionStats stats_;
+
+  // Per-frame scratch, kept to avoid reallocation.
+  std::vector<SensorInput> inputs_;
+  std::vector<SensorView> views_;
+  std::vector<Skeleton> measurements_;
+  std::vector<double> observation_costs_;
+  std::vector<Hypothesis> candidates_;
+  Silhouette silhouette_;
+};
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,71 @@
+// Renders a skeleton's body shapes (skeleton_model.h) into a camera's image as a silhouette:
+// the paper's "white cylinders" reprojected into each sensor. The silhouette is kept as
+// merged horizontal spans per row, so that its area and its overlap with a user mask cost
+// one prefix-count look-up per span instead of one test per pixel.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "skeleton_fusion/core/binary_mask.h"
+#include "skeleton_fusion/core/pinhole_camera.h"
+#include "skeleton_fusion/core/skeleton_model.h"
+
+namespace skeleton_fusion::core {
+
+struct PixelSpan {
+  int begin;  // first pixel column covered
+  int end;    // one past the last
+};
+
+// The union of the rendered shapes, as sorted disjoint spans per row. Also holds the scratch
+// memory of the renderer, so that rendering into the same Silhouette again allocates nothing.
+class Silhouette {
+ public:
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Number of pixels covered.
+  int area() const;
+  // Number of pixels covered that are also set in the mask the counts were built from.
+  int overlap(const RowPrefixCounts& mask_counts) const;
+  // Spans of row y.
+  const PixelSpan* rowBegin(int y) const { return spans_.data() + row_offsets_[y]; }
+  const PixelSpan* rowEnd(int y) const { return spans_.data() + row_offsets_[y + 1]; }
+  BinaryMask toMask() const;
+
+ private:
+  friend class SilhouetteRenderer;
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<PixelSpan> spans_;
+  std::vector<int> row_offsets_;  // height + 1 entries
+  // Scratch: one raw span per shape and row, before the union.
+  std::vector<PixelSpan> raw_spans_;
+  std::vector<int> raw_counts_;
+  std::vector<double> row_min_x_, row_max_x_;
+};
+
+class SilhouetteRenderer {
+ public:
+  // circle_segments: the polygon standing for each circle (cylinder ends, head); its radius is
+  // enlarged so that the polygon has the circle's area.
+  explicit SilhouetteRenderer(std::vector<BodyShape> shapes = bodyShapes(),
+                              int circle_segments = 16);
+
+  // Renders at the camera's resolution. A shape with an invalid joint, or with any point
+  // nearer than near_clip metres to the camera plane (or behind it), is left out; the image
+  // borders clip the rest.
+  void render(const Skeleton& skeleton, const PinholeCamera& camera, Silhouette* out) const;
+  BinaryMask renderMask(const Skeleton& skeleton, const PinholeCamera& camera) const;
+
+  const std::vector<BodyShape>& shapes() const { return shapes_; }
+  static constexpr double kNearClip = 0.05;
+
+ private:
+  std::vector<BodyShape> shapes_;
+  int circle_segments_;
+  double polygon_radius_scale_;
+  std::vector<double> circle_cos_, circle_sin_;
+};
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,30 @@
+// The one place where messages become core types and back (as tf2's convert/fromMsg/toMsg).
+#pragma once
+
+#include <geometry_msgs/Transform.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include <Eigen/Geometry>
+
+#include "skeleton_fusion/Skeleton.h"
+#include "skeleton_fusion/core/binary_mask.h"
+#include "skeleton_fusion/core/pinhole_camera.h"
+#include "skeleton_fusion/core/skeleton_model.h"
+
+namespace skeleton_fusion {
+
+core::Skeleton fromMsg(const skeleton_fusion::Skeleton& msg);
+skeleton_fusion::Skeleton toMsg(const core::Skeleton& skeleton, uint16_t user_id);
+
+// Intrinsics from camera_info's K and size. Throws std::invalid_argument naming the value when
+// they are unusable (zeros, a principal point outside the image).
+core::CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info);
+
+// The pixels of one user in a mono8 (or 8UC1) label image. Throws std::invalid_argument naming
+// the encoding or size when the image is not such a label image.
+core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id);
+
+Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg);
+
+}  // namespace skeleton_fusion

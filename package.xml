@@ -1,0 +1,36 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>skeleton_fusion</name>
+  <version>0.1.0</version>
+  <description>
+    Markerless human motion capture with several depth sensors: fuses the NiTE skeletons and user
+    masks of several ASUS Xtions into one skeleton with per-joint Kalman filters and a Viterbi
+    smoother scored by silhouette reprojection (Masse et al., RFIA 2014).
+  </description>
+  <maintainer email="skeleton_fusion@example.org">skeleton_fusion developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>tf2_ros</depend>
+  <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>message_filters</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <depend>libopenni2-dev</depend>
+
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+
+  <export>
+  </export>
+</package>

@@ -1,0 +1,74 @@
+#include "skeleton_fusion/core/dynamic_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace skeleton_fusion::core {
+
+JointSigmas defaultJointSpeedSigmas() {
+  // head, neck, torso, l_shoulder, l_elbow, l_hand, r_shoulder, r_elbow, r_hand,
+  // l_hip, l_knee, l_foot, r_hip, r_knee, r_foot
+  return {0.35, 0.35, 0.35, 0.40, 0.60, 0.90, 0.40, 0.60, 0.90,
+          0.35, 0.55, 0.80, 0.35, 0.55, 0.80};
+}
+
+DynamicModel::DynamicModel(const JointSigmas& speed_sigmas, double scale, double noise_floor)
+    : speed_sigmas_(speed_sigmas), scale_(scale), noise_floor_(noise_floor) {
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (!(speed_sigmas_[joint] > 0.0) || !std::isfinite(speed_sigmas_[joint])) {
+      throw std::invalid_argument("DynamicModel: sigma of joint " + jointName(joint) + " is " +
+                                  std::to_string(speed_sigmas_[joint]) +
+                                  " m/s; it must be a positive number");
+    }
+  }
+  if (!(noise_floor_ >= 0.0)) {
+    throw std::invalid_argument("DynamicModel: noise floor " + std::to_string(noise_floor_) +
+                                " m must not be negative");
+  }
+  if (!(scale_ > 0.0)) {
+    throw std::invalid_argument("DynamicModel: sigma scale " + std::to_string(scale_) +
+                                " must be positive");
+  }
+}
+
+double DynamicModel::sigma(int joint, double dt) const {
+  const double motion = scale_ * speed_sigmas_[joint] * dt;
+  return std::sqrt(motion * motion + noise_floor_ * noise_floor_);
+}
+
+double DynamicModel::cost(const Skeleton& previous, const Skeleton& next, double dt) const {
+  double total = 0.0;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (!previous.isValid(joint) || !next.isValid(joint)) continue;
+    const double s = sigma(joint, dt);
+    total += (next.positions[joint] - previous.positions[joint]).squaredNorm() / (s * s);
+  }
+  return total;
+}
+
+JointSigmas fitJointSpeedSigmas(const std::vector<Skeleton>& truth,
+                                const std::vector<double>& stamps) {
+  if (truth.size() != stamps.size()) {
+    throw std::invalid_argument("fitJointSpeedSigmas: " + std::to_string(truth.size()) +
+                                " skeletons but " + std::to_string(stamps.size()) + " stamps");
+  }
+  JointSigmas sigmas;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    double sum = 0.0;
+    int count = 0;
+    for (size_t t = 1; t < truth.size(); ++t) {
+      const double dt = stamps[t] - stamps[t - 1];
+      if (!(dt > 0.0) || !truth[t].isValid(joint) || !truth[t - 1].isValid(joint)) continue;
+      sum += (truth[t].positions[joint] - truth[t - 1].positions[joint]).squaredNorm() /
+             (3.0 * dt * dt);
+      ++count;
+    }
+    sigmas[joint] = count > 0 ? std::sqrt(sum / count) : std::numeric_limits<double>::quiet_NaN();
+  }
+  return sigmas;
+}
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,352 @@
+#include "skeleton_fusion/core/fusion_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace skeleton_fusion::core {
+
+namespace {
+
+const std::vector<FusionMethod> kMethods = {FusionMethod::kKalman0, FusionMethod::kKalman1,
+                                            FusionMethod::kViterbiOnly, FusionMethod::kFull,
+                                            FusionMethod::kFullMirror};
+
+bool usesTrellis(FusionMethod method) {
+  return method == FusionMethod::kViterbiOnly || method == FusionMethod::kFull ||
+         method == FusionMethod::kFullMirror;
+}
+
+bool usesKalman1(FusionMethod method) {
+  return method == FusionMethod::kKalman1 || method == FusionMethod::kFull ||
+         method == FusionMethod::kFullMirror;
+}
+
+std::string describe(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& fusionMethodNames() {
+  static const std::vector<std::string> names = {"kalman0", "kalman1", "viterbi_only", "full",
+                                                 "full_mirror"};
+  return names;
+}
+
+std::string fusionMethodName(FusionMethod method) {
+  return fusionMethodNames()[static_cast<int>(method)];
+}
+
+FusionMethod parseFusionMethod(const std::string& name) {
+  const std::vector<std::string>& names = fusionMethodNames();
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return kMethods[i];
+  }
+  std::string accepted;
+  for (const std::string& candidate : names) accepted += (accepted.empty() ? "" : ", ") + candidate;
+  throw std::invalid_argument("unknown fusion method '" + name + "' (accepted: " + accepted + ")");
+}
+
+std::string FusionParams::validationError() const {
+  std::ostringstream error;
+  if (window < 1) {
+    error << "window " << window << " must be at least 1 frame";
+  } else if (lag < 0 || lag >= window) {
+    error << "lag " << lag << " must be in 0.." << window - 1 << " (below window " << window << ")";
+  } else if (!(observation.sigma > 0.0)) {
+    error << "observation sigma " << observation.sigma << " must be positive";
+  } else if (!std::isfinite(observation.mu)) {
+    error << "observation mu " << observation.mu << " must be a number";
+  } else if (!(sigma_scale > 0.0)) {
+    error << "sigma_scale " << sigma_scale << " must be positive";
+  } else if (!(dynamic_noise_floor >= 0.0)) {
+    error << "dynamic_noise_floor " << dynamic_noise_floor << " m must not be negative";
+  } else if (!(kalman.gate > 0.0)) {
+    error << "gate " << kalman.gate << " must be positive";
+  } else if (!(kalman.measurement_noise > 0.0) || !(kalman.position_process_noise >= 0.0) ||
+             !(kalman.velocity_process_noise >= 0.0) || !(kalman.reference_step > 0.0)) {
+    error << "Kalman noises (measurement " << kalman.measurement_noise << ", position "
+          << kalman.position_process_noise << ", velocity " << kalman.velocity_process_noise
+          << ", step " << kalman.reference_step << ") must be positive";
+  } else if (!(kalman.velocity_decay >= 0.0 && kalman.velocity_decay <= 1.0)) {
+    error << "velocity_decay " << kalman.velocity_decay << " must be in 0..1";
+  } else if (render_width < 8) {
+    error << "render_width " << render_width << " must be at least 8 pixels";
+  } else if (!(max_gap > 0.0) || !(max_jump_back > 0.0)) {
+    error << "max_gap " << max_gap << " and max_jump_back " << max_jump_back
+          << " must be positive";
+  }
+  for (int joint = 0; joint < kJointCount && error.tellp() == 0; ++joint) {
+    if (!(joint_speed_sigmas[joint] > 0.0) || !std::isfinite(joint_speed_sigmas[joint])) {
+      error << "sigma of joint " << jointName(joint) << " is " << joint_speed_sigmas[joint]
+            << " m/s; it must be positive";
+    }
+  }
+  return error.str();
+}
+
+static const FusionParams& validated(const FusionParams& params) {
+  const std::string error = params.validationError();
+  if (!error.empty()) throw std::invalid_argument("FusionEngine: " + error);
+  return params;
+}
+
+FusionEngine::FusionEngine(const FusionParams& params)
+    : params_(validated(params)),
+      observation_model_(params.observation),
+      dynamic_model_(params.joint_speed_sigmas, params.sigma_scale, params.dynamic_noise_floor),
+      kalman0_(0, params.kalman),
+      kalman1_(1, params.kalman),
+      smoother_(params.window),
+      history_(params.window) {}
+
+void FusionEngine::setParams(const FusionParams& params) {
+  const std::string error = params.validationError();
+  if (!error.empty()) throw std::invalid_argument("FusionEngine::setParams: " + error);
+  if (params.method != params_.method || params.window != params_.window) {
+    throw std::invalid_argument("FusionEngine::setParams: method and window cannot change live");
+  }
+  params_ = params;
+  observation_model_.setParams(params.observation);
+  dynamic_model_ = DynamicModel(params.joint_speed_sigmas, params.sigma_scale,
+                                params.dynamic_noise_floor);
+  kalman0_.setParams(params.kalman);
+  kalman1_.setParams(params.kalman);
+}
+
+void FusionEngine::reinitialise() {
+  kalman0_.reset();
+  kalman1_.reset();
+  smoother_.reset();
+  history_newest_ = -1;
+  has_last_output_ = false;
+}
+
+void FusionEngine::reset() {
+  reinitialise();
+  has_last_stamp_ = false;
+}
+
+void FusionEngine::sanitise(const std::vector<SensorInput>& inputs,
+                            std::vector<std::string>* warnings) {
+  inputs_ = inputs;
+  for (size_t k = 0; k < inputs_.size(); ++k) {
+    SensorInput& input = inputs_[k];
+    const std::string sensor = "sensor " + std::to_string(k) + ": ";
+    const std::string camera_error = input.camera.intrinsics().validationError();
+    if (!camera_error.empty()) {
+      if (!input.mask.empty()) {
+        warnings->push_back(sensor + "camera " + camera_error + "; its mask is ignored");
+        ++stats_.rejected_masks;
+      }
+      input.mask = BinaryMask();
+    } else if (!input.mask.empty() && (input.mask.width != input.camera.intrinsics().width ||
+                                       input.mask.height != input.camera.intrinsics().height)) {
+      warnings->push_back(sensor + "mask of " + std::to_string(input.mask.width) + "x" +
+                          std::to_string(input.mask.height) + " does not match its camera's " +
+                          std::to_string(input.camera.intrinsics().width) + "x" +
+                          std::to_string(input.camera.intrinsics().height) +
+                          "; the mask is ignored");
+      ++stats_.rejected_masks;
+      input.mask = BinaryMask();
+    }
+    if (!input.has_skeleton) continue;
+    Skeleton& skeleton = input.skeleton;
+    for (int joint = 0; joint < kJointCount; ++joint) {
+      double& confidence = skeleton.confidences[joint];
+      if (!skeleton.positions[joint].allFinite()) {
+        if (confidence != 0.0) {
+          warnings->push_back(sensor + "joint " + jointName(joint) +
+                              " is not finite; that joint is ignored");
+          ++stats_.invalid_joints;
+        }
+        confidence = 0.0;
+        skeleton.positions[joint].setZero();
+      } else if (!(confidence >= 0.0 && confidence <= 1.0)) {
+        warnings->push_back(sensor + "confidence " + describe(confidence) + " of joint " +
+                            jointName(joint) + " is outside 0..1; clamped");
+        ++stats_.clamped_confidences;
+        confidence = std::isnan(confidence) ? 0.0 : std::min(1.0, std::max(0.0, confidence));
+      }
+    }
+    if (camera_error.empty() && skeleton.isValid(kTorso) &&
+        input.camera.toCamera(skeleton.positions[kTorso]).z() <= 0.0) {
+      warnings->push_back(sensor + "skeleton's torso is behind its own camera (depth " +
+                          describe(input.camera.toCamera(skeleton.positions[kTorso]).z()) +
+                          " m); the skeleton is ignored");
+      ++stats_.rejected_skeletons;
+      input.has_skeleton = false;
+    }
+    if (skeleton.validJointCount() == 0) input.has_skeleton = false;
+  }
+}
+
+void FusionEngine::prepareViews(std::vector<std::string>* warnings) {
+  views_.clear();
+  for (const SensorInput& input : inputs_) {
+    if (input.mask.empty()) continue;
+    const int factor = std::max(1, input.mask.width / params_.render_width);
+    const BinaryMask small = downsampleMask(input.mask, factor);
+    if (small.area() == 0 && input.mask.area() > 0) {
+      warnings->push_back("a mask vanished when shrunk by " + std::to_string(factor));
+    }
+    views_.push_back(SensorView{input.camera.scaledTo(small.width, small.height),
+                                RowPrefixCounts(small)});
+  }
+}
+
+FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>& inputs) {
+  FusionOutput output;
+  if (!std::isfinite(stamp)) {
+    output.warnings.push_back("stamp " + describe(stamp) + " is not finite; frame dropped");
+    ++stats_.dropped_stale;
+    return output;
+  }
+  double dt = 0.0;
+  if (has_last_stamp_) {
+    if (stamp <= last_stamp_) {
+      if (last_stamp_ - stamp > params_.max_jump_back) {
+        output.warnings.push_back("stamp " + describe(stamp) + " s jumped back from " +
+                                  describe(last_stamp_) + " s; state reset");
+        ++stats_.resets;
+        reset();
+      } else {
+        output.warnings.push_back("stamp " + describe(stamp) + " s is not after the last one (" +
+                                  describe(last_stamp_) + " s); frame dropped");
+        ++stats_.dropped_stale;
+        return output;
+      }
+    } else if (stamp - last_stamp_ > params_.max_gap) {
+      output.warnings.push_back("gap of " + describe(stamp - last_stamp_) +
+                                " s since the last frame; filters re-initialised");
+      ++stats_.reinitialisations;
+      reinitialise();
+    } else {
+      dt = stamp - last_stamp_;
+    }
+  }
+  has_last_stamp_ = true;
+  last_stamp_ = stamp;
+  ++stats_.frames;
+
+  sanitise(inputs, &output.warnings);
+
+  // Joints a sensor did not give are filled from the previous estimate, else from the others.
+  Skeleton fallback = last_output_;
+  if (!has_last_output_) {
+    fallback = Skeleton();
+    std::array<int, kJointCount> counts{};
+    for (const SensorInput& input : inputs_) {
+      if (!input.has_skeleton) continue;
+      for (int joint = 0; joint < kJointCount; ++joint) {
+        if (!input.skeleton.isValid(joint)) continue;
+        fallback.positions[joint] += input.skeleton.positions[joint];
+        ++counts[joint];
+      }
+    }
+    for (int joint = 0; joint < kJointCount; ++joint) {
+      if (counts[joint] == 0) continue;
+      fallback.positions[joint] /= counts[joint];
+      fallback.confidences[joint] = kFilledJointConfidence;
+    }
+  }
+  measurements_.clear();
+  for (SensorInput& input : inputs_) {
+    if (!input.has_skeleton) continue;
+    measurements_.push_back(input.skeleton);
+    input.skeleton = completedSkeleton(input.skeleton, fallback);
+  }
+
+  if (params_.method == FusionMethod::kKalman0) {
+    kalman0_.step(dt, measurements_);
+    stats_.gate.accepted = kalman0_.gateCounts().accepted;
+    stats_.gate.rejected = kalman0_.gateCounts().rejected;
+  } else if (usesKalman1(params_.method)) {
+    if (params_.method == FusionMethod::kFullMirror && kalman1_.estimate().validJointCount() > 0) {
+      // With mirrored hypotheses the filter, too, takes each sensor skeleton in the left/right
+      // labelling of its own prediction, so that a swapped sensor does not drag it across.
+      const Skeleton predicted = kalman1_.predictAhead(dt);
+      for (Skeleton& measurement : measurements_) measurement = orientedLike(measurement, predicted);
+    }
+    kalman1_.step(dt, measurements_);
+    stats_.gate.accepted = kalman1_.gateCounts().accepted;
+    stats_.gate.rejected = kalman1_.gateCounts().rejected;
+  }
+
+  if (!usesTrellis(params_.method)) {
+    const SkeletonKalmanFilter& filter =
+        params_.method == FusionMethod::kKalman0 ? kalman0_ : kalman1_;
+    output.skeleton = filter.estimate();
+    output.valid = output.skeleton.validJointCount() > 0;
+    output.winner_kind = HypothesisKind::kKalman;
+    if (output.valid) ++stats_.wins[static_cast<int>(HypothesisKind::kKalman)];
+  } else {
+    output = fuseWithTrellis(stamp, std::move(output));
+  }
+  if (output.valid) {
+    last_output_ = output.skeleton;
+    has_last_output_ = true;
+  }
+  return output;
+}
+
+FusionOutput FusionEngine::fuseWithTrellis(double stamp, FusionOutput output) {
+  prepareViews(&output.warnings);
+
+  std::vector<const Skeleton*> sensor_skeletons;
+  for (const SensorInput& input : inputs_) {
+    sensor_skeletons.push_back(input.has_skeleton ? &input.skeleton : nullptr);
+  }
+  HypothesisOptions options;
+  options.mirrored_sensors = params_.method == FusionMethod::kFullMirror;
+  options.kalman = params_.method != FusionMethod::kViterbiOnly;
+  const Skeleton& kalman_skeleton = params_.kalman_source == KalmanHypothesisSource::kUpdated
+                                        ? kalman1_.estimate()
+                                        : kalman1_.prediction();
+
+  buildHypotheses(sensor_skeletons, options.kalman ? &kalman_skeleton : nullptr, options,
+                  &candidates_);
+  if (candidates_.empty()) return output;  // nothing to choose from: no estimate
+  // The slot after the newest holds the oldest frame of the window, which this one replaces.
+  const int slot = (history_newest_ + 1) % params_.window;
+  TrellisFrame& frame = history_[slot];
+  frame.hypotheses.swap(candidates_);
+  frame.stamp = stamp;
+
+  observation_costs_.resize(frame.hypotheses.size());
+  for (size_t l = 0; l < frame.hypotheses.size(); ++l) {
+    observation_costs_[l] =
+        observation_model_.cost(frame.hypotheses[l].skeleton, views_, &silhouette_);
+  }
+  const TrellisFrame* previous =
+      smoother_.storedFrames() > 0 ? &history_[history_newest_] : nullptr;
+  const double dt = previous != nullptr ? stamp - previous->stamp : 0.0;
+  smoother_.addFrame(observation_costs_, [&](int from, int to) {
+    return dynamic_model_.cost(previous->hypotheses[from].skeleton,
+                               frame.hypotheses[to].skeleton, dt);
+  });
+  history_newest_ = slot;
+
+  const Hypothesis& winner = frame.hypotheses[smoother_.bestCurrent()];
+  output.valid = true;
+  output.skeleton = winner.skeleton;
+  output.winner_kind = winner.kind;
+  output.winner_sensor = winner.sensor;
+  ++stats_.wins[static_cast<int>(winner.kind)];
+
+  const int smoothed_index = smoother_.bestAtLag(params_.lag);
+  if (smoothed_index >= 0) {
+    const TrellisFrame& lagged =
+        history_[(history_newest_ - params_.lag + params_.window) % params_.window];
+    output.smoothed_valid = true;
+    output.smoothed = lagged.hypotheses[smoothed_index].skeleton;
+    output.smoothed_stamp = lagged.stamp;
+  }
+  return output;
+}
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,253 @@
+#include "skeleton_fusion/core/silhouette_renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace skeleton_fusion::core {
+
+namespace {
+
+constexpr int kMaxPolygonPoints = 64;
+
+struct Polygon2d {
+  std::array<Eigen::Vector2d, kMaxPolygonPoints> points;
+  int size = 0;
+};
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain; `points` is sorted in place, the hull goes to `hull`.
+void convexHull(Eigen::Vector2d* points, int count, Polygon2d* hull) {
+  std::sort(points, points + count, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  int k = 0;
+  for (int i = 0; i < count; ++i) {
+    while (k >= 2 && cross(hull->points[k - 2], hull->points[k - 1], points[i]) <= 0) --k;
+    hull->points[k++] = points[i];
+  }
+  for (int i = count - 2, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && cross(hull->points[k - 2], hull->points[k - 1], points[i]) <= 0) --k;
+    hull->points[k++] = points[i];
+  }
+  hull->size = std::max(k - 1, 0);
+}
+
+}  // namespace
+
+int Silhouette::area() const {
+  int total = 0;
+  for (const PixelSpan& span : spans_) total += span.end - span.begin;
+  return total;
+}
+
+int Silhouette::overlap(const RowPrefixCounts& mask_counts) const {
+  if (mask_counts.width() != width_ || mask_counts.height() != height_) {
+    throw std::invalid_argument("Silhouette::overlap: silhouette of " + std::to_string(width_) +
+                                "x" + std::to_string(height_) + " against a mask of " +
+                                std::to_string(mask_counts.width()) + "x" +
+                                std::to_string(mask_counts.height()));
+  }
+  int total = 0;
+  for (int y = 0; y < height_; ++y) {
+    for (const PixelSpan* span = rowBegin(y); span != rowEnd(y); ++span) {
+      total += mask_counts.countInRow(y, span->begin, span->end);
+    }
+  }
+  return total;
+}
+
+BinaryMask Silhouette::toMask() const {
+  BinaryMask mask(width_, height_);
+  for (int y = 0; y < height_; ++y) {
+    for (const PixelSpan* span = rowBegin(y); span != rowEnd(y); ++span) {
+      for (int x = span->begin; x < span->end; ++x) mask.set(x, y);
+    }
+  }
+  return mask;
+}
+
+SilhouetteRenderer::SilhouetteRenderer(std::vector<BodyShape> shapes, int circle_segments)
+    : shapes_(std::move(shapes)), circle_segments_(circle_segments) {
+  if (circle_segments_ < 6 || 2 * circle_segments_ > kMaxPolygonPoints) {
+    throw std::invalid_argument("SilhouetteRenderer: circle_segments " +
+                                std::to_string(circle_segments_) + " is outside 6.." +
+                                std::to_string(kMaxPolygonPoints / 2));
+  }
+  const double step = 2.0 * M_PI / circle_segments_;
+  // A regular n-gon of circumradius R has area n/2 R^2 sin(2 pi / n): scale R to match pi r^2.
+  polygon_radius_scale_ = std::sqrt(2.0 * M_PI / (circle_segments_ * std::sin(step)));
+  for (int i = 0; i < circle_segments_; ++i) {
+    circle_cos_.push_back(std::cos(i * step));
+    circle_sin_.push_back(std::sin(i * step));
+  }
+}
+
+void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& camera,
+                                Silhouette* out) const {
+  const int width = camera.intrinsics().width;
+  const int height = camera.intrinsics().height;
+  const int shape_count = static_cast<int>(shapes_.size());
+  out->width_ = width;
+  out->height_ = height;
+  out->raw_spans_.resize(static_cast<size_t>(height) * shape_count);
+  out->raw_counts_.assign(height, 0);
+  out->row_min_x_.resize(height);
+  out->row_max_x_.resize(height);
+
+  std::array<Eigen::Vector3d, kMaxPolygonPoints> camera_points;
+  std::array<Eigen::Vector2d, kMaxPolygonPoints> image_points;
+  Polygon2d polygon;
+
+  for (const BodyShape& shape : shapes_) {
+    // 1. The shape's outline points, in the optical frame (or directly in the image).
+    int point_count = 0;
+    bool in_front = true;
+    bool joints_valid = true;
+    const int joint_count = shape.kind == ShapeKind::kSphere ? 1
+                            : shape.kind == ShapeKind::kCylinder ? 2
+                                                                 : 4;
+    for (int i = 0; i < joint_count; ++i) joints_valid &= skeleton.isValid(shape.joints[i]);
+    if (!joints_valid) continue;
+
+    if (shape.kind == ShapeKind::kSphere) {
+      const Eigen::Vector3d centre = camera.toCamera(skeleton.positions[shape.joints[0]]);
+      if (centre.z() - shape.radius <= kNearClip) continue;
+      // The tangent cone of a sphere of radius r at depth z has half-angle asin(r / |c|); its
+      // image is close to a circle of radius f * r / sqrt(z^2 - r^2) around the projected centre.
+      const double angular_radius =
+          shape.radius / std::sqrt(centre.squaredNorm() - shape.radius * shape.radius);
+      const Eigen::Vector2d centre_pixel = camera.projectCameraPoint(centre);
+      const double rx = camera.intrinsics().fx * angular_radius * polygon_radius_scale_;
+      const double ry = camera.intrinsics().fy * angular_radius * polygon_radius_scale_;
+      for (int i = 0; i < circle_segments_; ++i) {
+        polygon.points[i] = centre_pixel + Eigen::Vector2d(rx * circle_cos_[i], ry * circle_sin_[i]);
+      }
+      polygon.size = circle_segments_;
+    } else {
+      if (shape.kind == ShapeKind::kCylinder) {
+        const Eigen::Vector3d a = camera.toCamera(skeleton.positions[shape.joints[0]]);
+        const Eigen::Vector3d b = camera.toCamera(skeleton.positions[shape.joints[1]]);
+        Eigen::Vector3d axis = b - a;
+        if (axis.norm() < 1e-9) axis = Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d u = axis.unitOrthogonal();
+        const Eigen::Vector3d v = axis.normalized().cross(u);
+        const double radius = shape.radius * polygon_radius_scale_;
+        for (int i = 0; i < circle_segments_; ++i) {
+          const Eigen::Vector3d offset = radius * (circle_cos_[i] * u + circle_sin_[i] * v);
+          camera_points[point_count++] = a + offset;
+          camera_points[point_count++] = b + offset;
+        }
+      } else {  // kBox
+        std::array<Eigen::Vector3d, 4> corners;
+        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+        for (int i = 0; i < 4; ++i) {
+          corners[i] = camera.toCamera(skeleton.positions[shape.joints[i]]);
+          centroid += 0.25 * corners[i];
+        }
+        Eigen::Vector3d normal = (corners[2] - corners[0]).cross(corners[3] - corners[1]);
+        if (normal.norm() < 1e-12) continue;  // degenerate torso: nothing sensible to draw
+        normal.normalize();
+        for (int i = 0; i < 4; ++i) {
+          Eigen::Vector3d outward = corners[i] - centroid;
+          outward -= outward.dot(normal) * normal;
+          const double length = outward.norm();
+          const Eigen::Vector3d grown =
+              length > 1e-9 ? corners[i] + shape.lateral_margin / length * outward : corners[i];
+          camera_points[point_count++] = grown + shape.radius * normal;
+          camera_points[point_count++] = grown - shape.radius * normal;
+        }
+      }
+      for (int i = 0; i < point_count; ++i) in_front &= camera_points[i].z() > kNearClip;
+      if (!in_front) continue;
+      for (int i = 0; i < point_count; ++i) {
+        image_points[i] = camera.projectCameraPoint(camera_points[i]);
+      }
+      convexHull(image_points.data(), point_count, &polygon);
+    }
+    if (polygon.size < 3) continue;
+
+    // 2. Scan-convert the convex polygon: pixel (x, y) is covered when its centre is inside.
+    double min_y = std::numeric_limits<double>::infinity();
+    double max_y = -min_y;
+    for (int i = 0; i < polygon.size; ++i) {
+      min_y = std::min(min_y, polygon.points[i].y());
+      max_y = std::max(max_y, polygon.points[i].y());
+    }
+    const int first_row = std::max(0, static_cast<int>(std::ceil(min_y)));
+    const int last_row = std::min(height - 1, static_cast<int>(std::floor(max_y)));
+    if (first_row > last_row) continue;
+    for (int y = first_row; y <= last_row; ++y) {
+      out->row_min_x_[y] = std::numeric_limits<double>::infinity();
+      out->row_max_x_[y] = -std::numeric_limits<double>::infinity();
+    }
+    for (int i = 0; i < polygon.size; ++i) {
+      const Eigen::Vector2d& p = polygon.points[i];
+      const Eigen::Vector2d& q = polygon.points[(i + 1) % polygon.size];
+      const double edge_min_y = std::min(p.y(), q.y());
+      const double edge_max_y = std::max(p.y(), q.y());
+      const int edge_first = std::max(first_row, static_cast<int>(std::ceil(edge_min_y)));
+      const int edge_last = std::min(last_row, static_cast<int>(std::floor(edge_max_y)));
+      if (q.y() == p.y()) {
+        if (edge_first == edge_last) {
+          for (double x : {p.x(), q.x()}) {
+            out->row_min_x_[edge_first] = std::min(out->row_min_x_[edge_first], x);
+            out->row_max_x_[edge_first] = std::max(out->row_max_x_[edge_first], x);
+          }
+        }
+        continue;
+      }
+      const double slope = (q.x() - p.x()) / (q.y() - p.y());
+      for (int y = edge_first; y <= edge_last; ++y) {
+        const double x = p.x() + (y - p.y()) * slope;
+        out->row_min_x_[y] = std::min(out->row_min_x_[y], x);
+        out->row_max_x_[y] = std::max(out->row_max_x_[y], x);
+      }
+    }
+    for (int y = first_row; y <= last_row; ++y) {
+      const int begin = std::max(0, static_cast<int>(std::ceil(out->row_min_x_[y])));
+      const int end = std::min(width, static_cast<int>(std::floor(out->row_max_x_[y])) + 1);
+      if (begin >= end) continue;
+      out->raw_spans_[static_cast<size_t>(y) * shape_count + out->raw_counts_[y]++] =
+          PixelSpan{begin, end};
+    }
+  }
+
+  // 3. Union of the shapes, row by row.
+  out->spans_.clear();
+  out->row_offsets_.resize(height + 1);
+  for (int y = 0; y < height; ++y) {
+    out->row_offsets_[y] = static_cast<int>(out->spans_.size());
+    PixelSpan* row = &out->raw_spans_[static_cast<size_t>(y) * shape_count];
+    const int count = out->raw_counts_[y];
+    if (count == 0) continue;
+    std::sort(row, row + count,
+              [](const PixelSpan& a, const PixelSpan& b) { return a.begin < b.begin; });
+    PixelSpan current = row[0];
+    for (int i = 1; i < count; ++i) {
+      if (row[i].begin <= current.end) {
+        current.end = std::max(current.end, row[i].end);
+      } else {
+        out->spans_.push_back(current);
+        current = row[i];
+      }
+    }
+    out->spans_.push_back(current);
+  }
+  out->row_offsets_[height] = static_cast<int>(out->spans_.size());
+}
+
+BinaryMask SilhouetteRenderer::renderMask(const Skeleton& skeleton,
+                                          const PinholeCamera& camera) const {
+  Silhouette silhouette;
+  render(skeleton, camera, &silhouette);
+  return silhouette.toMask();
+}
+
+}  // namespace skeleton_fusion::core

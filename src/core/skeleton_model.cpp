@@ -1,0 +1,109 @@
+#include "skeleton_fusion/core/skeleton_model.h"
+
+#include <cmath>
+#include <limits>
+
+namespace skeleton_fusion::core {
+
+namespace {
+const std::array<std::string, kJointCount> kJointNames = {
+    "head",     "neck",       "torso",      "left_shoulder", "left_elbow",
+    "left_hand", "right_shoulder", "right_elbow", "right_hand", "left_hip",
+    "left_knee", "left_foot",  "right_hip",  "right_knee",    "right_foot"};
+
+const std::array<int, kJointCount> kMirror = {
+    kHead,       kNeck,       kTorso,      kRightShoulder, kRightElbow,
+    kRightHand,  kLeftShoulder, kLeftElbow, kLeftHand,     kRightHip,
+    kRightKnee,  kRightFoot,  kLeftHip,    kLeftKnee,      kLeftFoot};
+}  // namespace
+
+const std::string& jointName(int joint) { return kJointNames.at(joint); }
+
+int jointIndex(const std::string& name) {
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (kJointNames[joint] == name) return joint;
+  }
+  return -1;
+}
+
+int mirroredJoint(int joint) { return kMirror.at(joint); }
+
+Skeleton::Skeleton() {
+  positions.fill(Eigen::Vector3d::Zero());
+  confidences.fill(0.0);
+}
+
+bool Skeleton::isValid(int joint) const {
+  return confidences[joint] > 0.0 && positions[joint].allFinite();
+}
+
+int Skeleton::validJointCount() const {
+  int count = 0;
+  for (int joint = 0; joint < kJointCount; ++joint) count += isValid(joint) ? 1 : 0;
+  return count;
+}
+
+Skeleton mirrored(const Skeleton& skeleton) {
+  Skeleton result;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    result.positions[kMirror[joint]] = skeleton.positions[joint];
+    result.confidences[kMirror[joint]] = skeleton.confidences[joint];
+  }
+  return result;
+}
+
+Skeleton transformed(const Skeleton& skeleton, const Eigen::Isometry3d& transform) {
+  Skeleton result = skeleton;
+  for (Eigen::Vector3d& position : result.positions) position = transform * position;
+  return result;
+}
+
+Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference) {
+  const Skeleton swapped = mirrored(skeleton);
+  double as_is = 0.0, as_swapped = 0.0;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (!reference.isValid(joint)) continue;
+    if (skeleton.isValid(joint)) {
+      as_is += (skeleton.positions[joint] - reference.positions[joint]).squaredNorm();
+    }
+    if (swapped.isValid(joint)) {
+      as_swapped += (swapped.positions[joint] - reference.positions[joint]).squaredNorm();
+    }
+  }
+  return as_swapped < as_is ? swapped : skeleton;
+}
+
+double meanJointDistance(const Skeleton& a, const Skeleton& b) {
+  double sum = 0.0;
+  int count = 0;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (!a.isValid(joint) || !b.isValid(joint)) continue;
+    sum += (a.positions[joint] - b.positions[joint]).norm();
+    ++count;
+  }
+  return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<BodyShape> bodyShapes(const BodyRadii& radii) {
+  auto cylinder = [](int a, int b, double radius) {
+    return BodyShape{ShapeKind::kCylinder, {a, b, -1, -1}, radius, 0.0};
+  };
+  return {
+      BodyShape{ShapeKind::kSphere, {kHead, -1, -1, -1}, radii.head, 0.0},
+      cylinder(kNeck, kHead, radii.neck),
+      BodyShape{ShapeKind::kBox,
+                {kLeftShoulder, kRightShoulder, kRightHip, kLeftHip},
+                radii.torso_half_depth,
+                radii.torso_margin},
+      cylinder(kLeftShoulder, kLeftElbow, radii.upper_arm),
+      cylinder(kLeftElbow, kLeftHand, radii.forearm),
+      cylinder(kRightShoulder, kRightElbow, radii.upper_arm),
+      cylinder(kRightElbow, kRightHand, radii.forearm),
+      cylinder(kLeftHip, kLeftKnee, radii.thigh),
+      cylinder(kLeftKnee, kLeftFoot, radii.shank),
+      cylinder(kRightHip, kRightKnee, radii.thigh),
+      cylinder(kRightKnee, kRightFoot, radii.shank),
+  };
+}
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,74 @@
+#include "skeleton_fusion/ros/conversions.h"
+
+#include <sensor_msgs/image_encodings.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace skeleton_fusion {
+
+core::Skeleton fromMsg(const skeleton_fusion::Skeleton& msg) {
+  core::Skeleton skeleton;
+  for (int joint = 0; joint < core::kJointCount; ++joint) {
+    skeleton.positions[joint] =
+        Eigen::Vector3d(msg.positions[joint].x, msg.positions[joint].y, msg.positions[joint].z);
+    skeleton.confidences[joint] = msg.confidences[joint];
+  }
+  return skeleton;
+}
+
+skeleton_fusion::Skeleton toMsg(const core::Skeleton& skeleton, uint16_t user_id) {
+  skeleton_fusion::Skeleton msg;
+  msg.user_id = user_id;
+  for (int joint = 0; joint < core::kJointCount; ++joint) {
+    msg.positions[joint].x = skeleton.positions[joint].x();
+    msg.positions[joint].y = skeleton.positions[joint].y();
+    msg.positions[joint].z = skeleton.positions[joint].z();
+    msg.confidences[joint] = static_cast<float>(skeleton.confidences[joint]);
+  }
+  return msg;
+}
+
+core::CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info) {
+  core::CameraIntrinsics intrinsics;
+  intrinsics.fx = info.K[0];
+  intrinsics.fy = info.K[4];
+  intrinsics.cx = info.K[2];
+  intrinsics.cy = info.K[5];
+  intrinsics.width = static_cast<int>(info.width);
+  intrinsics.height = static_cast<int>(info.height);
+  const std::string error = intrinsics.validationError();
+  if (!error.empty()) {
+    throw std::invalid_argument("camera_info of frame '" + info.header.frame_id + "': " + error);
+  }
+  return intrinsics;
+}
+
+core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id) {
+  namespace enc = sensor_msgs::image_encodings;
+  if (image.encoding != enc::MONO8 && image.encoding != enc::TYPE_8UC1) {
+    throw std::invalid_argument("user mask of frame '" + image.header.frame_id + "' has encoding '" +
+                                image.encoding + "'; expected mono8 or 8UC1");
+  }
+  if (image.width == 0 || image.height == 0 || image.step < image.width ||
+      image.data.size() < static_cast<size_t>(image.step) * image.height) {
+    throw std::invalid_argument("user mask of frame '" + image.header.frame_id + "' is " +
+                                std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                " with step " + std::to_string(image.step) + " but holds " +
+                                std::to_string(image.data.size()) + " bytes");
+  }
+  return core::maskOfLabel(image.data.data(), static_cast<int>(image.width),
+                           static_cast<int>(image.height), static_cast<int>(image.step), user_id);
+}
+
+Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg) {
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.translation() = Eigen::Vector3d(msg.translation.x, msg.translation.y, msg.translation.z);
+  transform.linear() =
+      Eigen::Quaterniond(msg.rotation.w, msg.rotation.x, msg.rotation.y, msg.rotation.z)
+          .normalized()
+          .toRotationMatrix();
+  return transform;
+}
+
+}  // namespace skeleton_fusion

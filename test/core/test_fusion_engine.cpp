@@ -1,0 +1,206 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "skeleton_fusion/core/fusion_engine.h"
+#include "skeleton_fusion/core/synthetic_scene.h"
+
+using namespace skeleton_fusion::core;
+
+namespace {
+
+Skeleton shifted(const Skeleton& skeleton, const Eigen::Vector3d& offset) {
+  Skeleton result = skeleton;
+  for (auto& position : result.positions) position += offset;
+  return result;
+}
+
+// Two sensors on a ring: masks are the true body; sensor 0 gives the truth, sensor 1 the
+// truth displaced by `offset`.
+std::vector<SensorInput> twoSensorFrame(double t, const Eigen::Vector3d& offset) {
+  static const std::vector<PinholeCamera> cameras = ringOfCameras(2, 3.0, 160, 120);
+  static const SilhouetteRenderer renderer;
+  const Skeleton truth = walkingSkeleton(t);
+  std::vector<SensorInput> inputs(2);
+  for (int k = 0; k < 2; ++k) {
+    inputs[k].has_skeleton = true;
+    inputs[k].camera = cameras[k];
+    inputs[k].mask = renderer.renderMask(truth, cameras[k]);
+    inputs[k].skeleton = k == 0 ? truth : shifted(truth, offset);
+  }
+  return inputs;
+}
+
+FusionParams paramsFor(FusionMethod method) {
+  FusionParams params;
+  params.method = method;
+  return params;
+}
+
+}  // namespace
+
+TEST(FusionEngine, ViterbiPicksTheSensorWhoseSkeletonExplainsTheMasks) {
+  FusionEngine engine(paramsFor(FusionMethod::kViterbiOnly));
+  for (int f = 0; f < 30; ++f) {
+    const double t = f / 30.0;
+    const std::vector<SensorInput> inputs = twoSensorFrame(t, {0.0, 0.25, 0.0});
+    const FusionOutput output = engine.process(t, inputs);
+    ASSERT_TRUE(output.valid);
+    EXPECT_EQ(output.winner_kind, HypothesisKind::kSensor);
+    EXPECT_EQ(output.winner_sensor, 0) << "frame " << f;
+    EXPECT_NEAR(meanJointDistance(output.skeleton, walkingSkeleton(t)), 0.0, 1e-12);
+  }
+  EXPECT_EQ(engine.stats().wins[0], 30);
+}
+
+TEST(FusionEngine, SmoothedEstimateIsTheBackTrackedHypothesisAtTheLag) {
+  FusionParams params = paramsFor(FusionMethod::kFull);
+  params.lag = 3;
+  FusionEngine engine(params);
+  for (int f = 0; f < 12; ++f) {
+    const double t = f / 30.0;
+    const FusionOutput output = engine.process(t, twoSensorFrame(t, {0.0, 0.25, 0.0}));
+    ASSERT_TRUE(output.valid);
+    EXPECT_EQ(output.smoothed_valid, f >= 3);
+    if (!output.smoothed_valid) continue;
+    EXPECT_NEAR(output.smoothed_stamp, (f - 3) / 30.0, 1e-12);
+    // Sensor 0 (the truth) or the Kalman skeleton near it: never the displaced sensor.
+    EXPECT_LT(meanJointDistance(output.smoothed, walkingSkeleton(output.smoothed_stamp)), 0.13);
+  }
+}
+
+TEST(FusionEngine, KalmanZeroIsTheOrderZeroFilterOfAllSensors) {
+  FusionEngine engine(paramsFor(FusionMethod::kKalman0));
+  SkeletonKalmanFilter reference(0);
+  for (int f = 0; f < 10; ++f) {
+    const double t = f / 30.0;
+    const std::vector<SensorInput> inputs = twoSensorFrame(t, {0.0, 0.1, 0.0});
+    const FusionOutput output = engine.process(t, inputs);
+    reference.step(f == 0 ? 0.0 : 1.0 / 30.0, {inputs[0].skeleton, inputs[1].skeleton});
+    ASSERT_TRUE(output.valid);
+    EXPECT_NEAR(meanJointDistance(output.skeleton, reference.estimate()), 0.0, 1e-12);
+    EXPECT_EQ(output.winner_kind, HypothesisKind::kKalman);
+  }
+}
+
+// Sensor 1 gives the mirrored truth; the masks are the true body (they cannot tell a swap).
+// After 30 frames the good sensor 0 loses the person. Returns the number of swapped outputs.
+int swappedOutputs(FusionMethod method) {
+  FusionEngine engine(paramsFor(method));
+  int swapped_outputs = 0;
+  for (int f = 0; f < 60; ++f) {
+    const double t = f / 30.0;
+    std::vector<SensorInput> inputs = twoSensorFrame(t, {0.0, 0.0, 0.0});
+    inputs[1].skeleton = mirrored(walkingSkeleton(t));
+    if (f >= 30) inputs[0].has_skeleton = false;
+    const FusionOutput output = engine.process(t, inputs);
+    if (!output.valid) return -1;
+    const double to_truth = meanJointDistance(output.skeleton, walkingSkeleton(t));
+    const double to_mirror = meanJointDistance(output.skeleton, mirrored(walkingSkeleton(t)));
+    swapped_outputs += to_mirror < to_truth ? 1 : 0;
+  }
+  return swapped_outputs;
+}
+
+TEST(FusionEngine, MirroredHypothesesRepairASwappedSensor) {
+  // The paper's method drifts to the swapped labelling once only the swapped sensor is left
+  // (its Kalman filter follows the swapped measurements); full_mirror stays right.
+  EXPECT_GT(swappedOutputs(FusionMethod::kFull), 10);
+  EXPECT_EQ(swappedOutputs(FusionMethod::kFullMirror), 0);
+}
+
+TEST(FusionEngine, BadJointsAndConfidencesAreRepairedAndCounted) {
+  FusionEngine engine(paramsFor(FusionMethod::kFull));
+  std::vector<SensorInput> inputs = twoSensorFrame(0.0, {0.0, 0.0, 0.0});
+  inputs[1].skeleton.positions[kLeftHand].x() = std::nan("");
+  inputs[1].skeleton.positions[kHead].z() = INFINITY;
+  inputs[0].skeleton.confidences[kTorso] = 1.7;
+  inputs[0].skeleton.confidences[kNeck] = -0.2;
+  const FusionOutput output = engine.process(0.0, inputs);
+  ASSERT_TRUE(output.valid);
+  EXPECT_EQ(engine.stats().invalid_joints, 2);
+  EXPECT_EQ(engine.stats().clamped_confidences, 2);
+  EXPECT_EQ(output.warnings.size(), 4u);
+  bool names_the_joint = false;
+  for (const std::string& warning : output.warnings) {
+    names_the_joint |= warning.find("left_hand") != std::string::npos;
+  }
+  EXPECT_TRUE(names_the_joint);
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    EXPECT_TRUE(output.skeleton.positions[joint].allFinite());
+    EXPECT_LE(output.skeleton.confidences[joint], 1.0);
+    EXPECT_GE(output.skeleton.confidences[joint], 0.0);
+  }
+}
+
+TEST(FusionEngine, MismatchedOrEmptyMasksLoseOnlyTheMask) {
+  FusionEngine engine(paramsFor(FusionMethod::kViterbiOnly));
+  std::vector<SensorInput> inputs = twoSensorFrame(0.0, {0.0, 0.3, 0.0});
+  inputs[0].mask = BinaryMask(80, 60);  // camera is 160x120
+  inputs[1].mask = BinaryMask(160, 120);  // empty: no information, no division by zero
+  const FusionOutput output = engine.process(0.0, inputs);
+  EXPECT_TRUE(output.valid);
+  EXPECT_EQ(engine.stats().rejected_masks, 1);
+  ASSERT_EQ(output.warnings.size(), 1u);
+  EXPECT_NE(output.warnings[0].find("80x60"), std::string::npos) << output.warnings[0];
+  // A camera with zeros: its mask is ignored, the skeleton still counts.
+  inputs = twoSensorFrame(1.0 / 30.0, {0.0, 0.3, 0.0});
+  inputs[1].camera = PinholeCamera(CameraIntrinsics(), Eigen::Isometry3d::Identity());
+  const FusionOutput second = engine.process(1.0 / 30.0, inputs);
+  EXPECT_TRUE(second.valid);
+  EXPECT_EQ(engine.stats().rejected_masks, 2);
+}
+
+TEST(FusionEngine, SkeletonBehindItsCameraIsIgnored) {
+  FusionEngine engine(paramsFor(FusionMethod::kViterbiOnly));
+  std::vector<SensorInput> inputs = twoSensorFrame(0.0, {0.0, 0.0, 0.0});
+  // Put sensor 1's skeleton 7 m behind its camera (the camera is 3 m from the centre).
+  const Eigen::Vector3d camera_position = inputs[1].camera.position();
+  inputs[1].skeleton = shifted(inputs[1].skeleton, 2.5 * camera_position);
+  const FusionOutput output = engine.process(0.0, inputs);
+  ASSERT_TRUE(output.valid);
+  EXPECT_EQ(engine.stats().rejected_skeletons, 1);
+  EXPECT_EQ(output.winner_sensor, 0);
+}
+
+TEST(FusionEngine, StaleStampsDropLoopsResetGapsReinitialise) {
+  FusionEngine engine(paramsFor(FusionMethod::kFull));
+  const auto inputs = twoSensorFrame(0.0, {0.0, 0.1, 0.0});
+  EXPECT_TRUE(engine.process(10.0, inputs).valid);
+  EXPECT_TRUE(engine.process(10.1, inputs).valid);
+  const FusionOutput same = engine.process(10.1, inputs);
+  EXPECT_FALSE(same.valid);
+  EXPECT_EQ(engine.stats().dropped_stale, 1);
+  EXPECT_FALSE(engine.process(9.5, inputs).valid);  // older by 0.6 s: dropped
+  EXPECT_EQ(engine.stats().dropped_stale, 2);
+  EXPECT_TRUE(engine.process(8.0, inputs).valid);   // back by 2.1 s: a bag loop, reset
+  EXPECT_EQ(engine.stats().resets, 1);
+  EXPECT_TRUE(engine.process(9.5, inputs).valid);   // 1.5 s gap: re-initialised
+  EXPECT_EQ(engine.stats().reinitialisations, 1);
+  EXPECT_EQ(engine.stats().frames, 4);
+  EXPECT_FALSE(engine.process(NAN, inputs).valid);
+}
+
+TEST(FusionEngine, NoSkeletonsAtAllGiveNoEstimateNotACrash) {
+  FusionEngine engine(paramsFor(FusionMethod::kViterbiOnly));
+  std::vector<SensorInput> inputs = twoSensorFrame(0.0, {0.0, 0.0, 0.0});
+  for (SensorInput& input : inputs) input.has_skeleton = false;
+  EXPECT_FALSE(engine.process(0.0, inputs).valid);
+  EXPECT_FALSE(engine.process(0.1, {}).valid);
+}
+
+TEST(FusionEngine, ParametersAreValidatedByName) {
+  FusionParams params;
+  params.lag = 10;  // window 10
+  try {
+    FusionEngine engine(params);
+    FAIL() << "lag equal to the window was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("lag 10"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(parseFusionMethod("viterbi"), std::invalid_argument);
+  EXPECT_EQ(parseFusionMethod("full_mirror"), FusionMethod::kFullMirror);
+  for (const std::string& name : fusionMethodNames()) {
+    EXPECT_EQ(fusionMethodName(parseFusionMethod(name)), name);
+  }
+}
