@@ -1,5 +1,6 @@
 #include "skeleton_fusion/core/binary_mask.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -22,31 +23,36 @@ BinaryMask maskOfLabel(const uint8_t* labels, int width, int height, int row_str
 }
 
 BinaryMask downsampleMask(const BinaryMask& mask, int factor) {
+  BinaryMask small;
+  downsampleMaskInto(mask, factor, &small);
+  return small;
+}
+
+void downsampleMaskInto(const BinaryMask& mask, int factor, BinaryMask* out) {
   if (factor < 1) {
     throw std::invalid_argument("downsampleMask: factor " + std::to_string(factor) +
                                 " must be at least 1");
   }
-  if (factor == 1) return mask;
-  BinaryMask small(mask.width / factor, mask.height / factor);
+  out->width = mask.width / factor;
+  out->height = mask.height / factor;
+  out->pixels.resize(static_cast<size_t>(out->width) * out->height);
   const int half_block = (factor * factor + 1) / 2;
-  std::vector<int> column_sums(small.width);
-  for (int out_y = 0; out_y < small.height; ++out_y) {
+  const int used_width = out->width * factor;
+  // Column sums over the block's rows first (a straight, vectorisable pass), then per block.
+  std::vector<uint16_t> column_sums(used_width);
+  for (int out_y = 0; out_y < out->height; ++out_y) {
     std::fill(column_sums.begin(), column_sums.end(), 0);
     for (int dy = 0; dy < factor; ++dy) {
       const uint8_t* row = &mask.pixels[static_cast<size_t>(out_y * factor + dy) * mask.width];
-      for (int out_x = 0; out_x < small.width; ++out_x) {
-        const uint8_t* block = row + out_x * factor;
-        int sum = 0;
-        for (int dx = 0; dx < factor; ++dx) sum += block[dx] != 0 ? 1 : 0;
-        column_sums[out_x] += sum;
-      }
+      for (int x = 0; x < used_width; ++x) column_sums[x] += row[x] != 0 ? 1 : 0;
     }
-    uint8_t* out = &small.pixels[static_cast<size_t>(out_y) * small.width];
-    for (int out_x = 0; out_x < small.width; ++out_x) {
-      out[out_x] = column_sums[out_x] >= half_block ? 1 : 0;
+    uint8_t* out_row = &out->pixels[static_cast<size_t>(out_y) * out->width];
+    for (int out_x = 0; out_x < out->width; ++out_x) {
+      int sum = 0;
+      for (int dx = 0; dx < factor; ++dx) sum += column_sums[out_x * factor + dx];
+      out_row[out_x] = sum >= half_block ? 1 : 0;
     }
   }
-  return small;
 }
 
 int xorCount(const BinaryMask& a, const BinaryMask& b) {
@@ -62,16 +68,43 @@ int xorCount(const BinaryMask& a, const BinaryMask& b) {
   return count;
 }
 
-RowPrefixCounts::RowPrefixCounts(const BinaryMask& mask)
-    : width_(mask.width), height_(mask.height), prefix_(static_cast<size_t>(mask.height) * (mask.width + 1)) {
+void RowPrefixCounts::assign(const BinaryMask& mask) {
+  width_ = mask.width;
+  height_ = mask.height;
+  total_ = 0;
+  // Bounding box of the set pixels, from a per-row and a per-column OR (straight, vectorisable
+  // passes; a search from both ends of each row cost more than the counts themselves).
+  column_any_.assign(width_, 0);
+  box_y_begin_ = height_;
+  box_y_end_ = 0;
   for (int y = 0; y < height_; ++y) {
     const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * width_];
-    int* out = &prefix_[static_cast<size_t>(y) * (width_ + 1)];
+    uint8_t any = 0;
+    for (int x = 0; x < width_; ++x) {
+      any |= row[x];
+      column_any_[x] |= row[x];
+    }
+    if (any == 0) continue;
+    box_y_begin_ = std::min(box_y_begin_, y);
+    box_y_end_ = y + 1;
+  }
+  box_x_begin_ = 0;
+  while (box_x_begin_ < width_ && column_any_[box_x_begin_] == 0) ++box_x_begin_;
+  box_x_end_ = width_;
+  while (box_x_end_ > box_x_begin_ && column_any_[box_x_end_ - 1] == 0) --box_x_end_;
+  if (box_y_end_ == 0) {  // empty mask
+    box_x_begin_ = box_x_end_ = box_y_begin_ = box_y_end_ = 0;
+  }
+  box_stride_ = box_x_end_ - box_x_begin_ + 1;
+  prefix_.resize(static_cast<size_t>(box_y_end_ - box_y_begin_) * box_stride_);
+  for (int y = box_y_begin_; y < box_y_end_; ++y) {
+    const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * width_];
+    int* out = &prefix_[static_cast<size_t>(y - box_y_begin_) * box_stride_];
     int running = 0;
     out[0] = 0;
-    for (int x = 0; x < width_; ++x) {
+    for (int x = box_x_begin_; x < box_x_end_; ++x) {
       running += row[x] != 0 ? 1 : 0;
-      out[x + 1] = running;
+      out[x - box_x_begin_ + 1] = running;
     }
     total_ += running;
   }

@@ -133,17 +133,18 @@ void FusionEngine::reset() {
 
 void FusionEngine::sanitise(const std::vector<SensorInput>& inputs,
                             std::vector<std::string>* warnings) {
-  inputs_ = inputs;
-  for (size_t k = 0; k < inputs_.size(); ++k) {
-    SensorInput& input = inputs_[k];
+  sensors_.resize(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    const SensorInput& input = inputs[k];
+    SensorState& state = sensors_[k];
     const std::string sensor = "sensor " + std::to_string(k) + ": ";
     const std::string camera_error = input.camera.intrinsics().validationError();
+    state.mask_usable = false;
     if (!camera_error.empty()) {
       if (!input.mask.empty()) {
         warnings->push_back(sensor + "camera " + camera_error + "; its mask is ignored");
         ++stats_.rejected_masks;
       }
-      input.mask = BinaryMask();
     } else if (!input.mask.empty() && (input.mask.width != input.camera.intrinsics().width ||
                                        input.mask.height != input.camera.intrinsics().height)) {
       warnings->push_back(sensor + "mask of " + std::to_string(input.mask.width) + "x" +
@@ -152,10 +153,13 @@ void FusionEngine::sanitise(const std::vector<SensorInput>& inputs,
                           std::to_string(input.camera.intrinsics().height) +
                           "; the mask is ignored");
       ++stats_.rejected_masks;
-      input.mask = BinaryMask();
+    } else {
+      state.mask_usable = !input.mask.empty();
     }
-    if (!input.has_skeleton) continue;
-    Skeleton& skeleton = input.skeleton;
+    state.has_skeleton = input.has_skeleton;
+    if (!state.has_skeleton) continue;
+    state.skeleton = input.skeleton;
+    Skeleton& skeleton = state.skeleton;
     for (int joint = 0; joint < kJointCount; ++joint) {
       double& confidence = skeleton.confidences[joint];
       if (!skeleton.positions[joint].allFinite()) {
@@ -179,23 +183,28 @@ void FusionEngine::sanitise(const std::vector<SensorInput>& inputs,
                           describe(input.camera.toCamera(skeleton.positions[kTorso]).z()) +
                           " m); the skeleton is ignored");
       ++stats_.rejected_skeletons;
-      input.has_skeleton = false;
+      state.has_skeleton = false;
     }
-    if (skeleton.validJointCount() == 0) input.has_skeleton = false;
+    if (skeleton.validJointCount() == 0) state.has_skeleton = false;
   }
 }
 
-void FusionEngine::prepareViews(std::vector<std::string>* warnings) {
-  views_.clear();
-  for (const SensorInput& input : inputs_) {
-    if (input.mask.empty()) continue;
-    const int factor = std::max(1, input.mask.width / params_.render_width);
-    const BinaryMask small = downsampleMask(input.mask, factor);
-    if (small.area() == 0 && input.mask.area() > 0) {
-      warnings->push_back("a mask vanished when shrunk by " + std::to_string(factor));
+void FusionEngine::prepareViews(const std::vector<SensorInput>& inputs) {
+  // The views keep their memory from frame to frame: no allocation once warm.
+  if (views_.size() < inputs.size()) views_.resize(inputs.size());
+  view_count_ = 0;
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    if (!sensors_[k].mask_usable) continue;
+    const BinaryMask& mask = inputs[k].mask;
+    const int factor = std::max(1, mask.width / params_.render_width);
+    SensorView& view = views_[view_count_++];
+    if (factor == 1) {
+      view.mask_counts.assign(mask);
+    } else {
+      downsampleMaskInto(mask, factor, &shrunk_mask_);
+      view.mask_counts.assign(shrunk_mask_);
     }
-    views_.push_back(SensorView{input.camera.scaledTo(small.width, small.height),
-                                RowPrefixCounts(small)});
+    view.camera = inputs[k].camera.scaledTo(view.mask_counts.width(), view.mask_counts.height());
   }
 }
 
@@ -240,11 +249,11 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
   if (!has_last_output_) {
     fallback = Skeleton();
     std::array<int, kJointCount> counts{};
-    for (const SensorInput& input : inputs_) {
-      if (!input.has_skeleton) continue;
+    for (const SensorState& sensor : sensors_) {
+      if (!sensor.has_skeleton) continue;
       for (int joint = 0; joint < kJointCount; ++joint) {
-        if (!input.skeleton.isValid(joint)) continue;
-        fallback.positions[joint] += input.skeleton.positions[joint];
+        if (!sensor.skeleton.isValid(joint)) continue;
+        fallback.positions[joint] += sensor.skeleton.positions[joint];
         ++counts[joint];
       }
     }
@@ -255,10 +264,10 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
     }
   }
   measurements_.clear();
-  for (SensorInput& input : inputs_) {
-    if (!input.has_skeleton) continue;
-    measurements_.push_back(input.skeleton);
-    input.skeleton = completedSkeleton(input.skeleton, fallback);
+  for (SensorState& sensor : sensors_) {
+    if (!sensor.has_skeleton) continue;
+    measurements_.push_back(sensor.skeleton);
+    sensor.skeleton = completedSkeleton(sensor.skeleton, fallback);
   }
 
   if (params_.method == FusionMethod::kKalman0) {
@@ -285,7 +294,7 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
     output.winner_kind = HypothesisKind::kKalman;
     if (output.valid) ++stats_.wins[static_cast<int>(HypothesisKind::kKalman)];
   } else {
-    output = fuseWithTrellis(stamp, std::move(output));
+    output = fuseWithTrellis(stamp, inputs, std::move(output));
   }
   if (output.valid) {
     last_output_ = output.skeleton;
@@ -294,12 +303,13 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
   return output;
 }
 
-FusionOutput FusionEngine::fuseWithTrellis(double stamp, FusionOutput output) {
-  prepareViews(&output.warnings);
+FusionOutput FusionEngine::fuseWithTrellis(double stamp, const std::vector<SensorInput>& inputs,
+                                           FusionOutput output) {
+  prepareViews(inputs);
 
-  std::vector<const Skeleton*> sensor_skeletons;
-  for (const SensorInput& input : inputs_) {
-    sensor_skeletons.push_back(input.has_skeleton ? &input.skeleton : nullptr);
+  sensor_skeletons_.clear();
+  for (const SensorState& sensor : sensors_) {
+    sensor_skeletons_.push_back(sensor.has_skeleton ? &sensor.skeleton : nullptr);
   }
   HypothesisOptions options;
   options.mirrored_sensors = params_.method == FusionMethod::kFullMirror;
@@ -308,7 +318,7 @@ FusionOutput FusionEngine::fuseWithTrellis(double stamp, FusionOutput output) {
                                         ? kalman1_.estimate()
                                         : kalman1_.prediction();
 
-  buildHypotheses(sensor_skeletons, options.kalman ? &kalman_skeleton : nullptr, options,
+  buildHypotheses(sensor_skeletons_, options.kalman ? &kalman_skeleton : nullptr, options,
                   &candidates_);
   if (candidates_.empty()) return output;  // nothing to choose from: no estimate
   // The slot after the newest holds the oldest frame of the window, which this one replaces.
@@ -317,10 +327,22 @@ FusionOutput FusionEngine::fuseWithTrellis(double stamp, FusionOutput output) {
   frame.hypotheses.swap(candidates_);
   frame.stamp = stamp;
 
+  // The body model is left/right symmetric, so a mirrored skeleton covers exactly the pixels
+  // of its original: its observation cost is the original's, and the masks alone can never
+  // tell a swap (only the dynamic model can).
   observation_costs_.resize(frame.hypotheses.size());
+  sensor_costs_.assign(sensors_.size(), 0.0);
   for (size_t l = 0; l < frame.hypotheses.size(); ++l) {
+    const Hypothesis& hypothesis = frame.hypotheses[l];
+    if (hypothesis.kind == HypothesisKind::kMirroredSensor) {
+      observation_costs_[l] = sensor_costs_[hypothesis.sensor];
+      continue;
+    }
     observation_costs_[l] =
-        observation_model_.cost(frame.hypotheses[l].skeleton, views_, &silhouette_);
+        observation_model_.cost(hypothesis.skeleton, views_.data(), view_count_, &silhouette_);
+    if (hypothesis.kind == HypothesisKind::kSensor) {
+      sensor_costs_[hypothesis.sensor] = observation_costs_[l];
+    }
   }
   const TrellisFrame* previous =
       smoother_.storedFrames() > 0 ? &history_[history_newest_] : nullptr;

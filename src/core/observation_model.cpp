@@ -22,10 +22,11 @@ double ObservationModel::sensorCost(double normalised_xor) const {
   return deviation * deviation;
 }
 
-double ObservationModel::cost(const Skeleton& hypothesis, const std::vector<SensorView>& views,
+double ObservationModel::cost(const Skeleton& hypothesis, const SensorView* views, int view_count,
                               Silhouette* scratch) const {
   double total = 0.0;
-  for (const SensorView& view : views) {
+  for (int k = 0; k < view_count; ++k) {
+    const SensorView& view = views[k];
     if (view.mask_counts.total() == 0) continue;
     renderer_.render(hypothesis, view.camera, scratch);
     total += sensorCost(normalisedXor(*scratch, view.mask_counts));

@@ -22,11 +22,12 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-// Andrew's monotone chain; `points` is sorted in place, the hull goes to `hull`.
-void convexHull(Eigen::Vector2d* points, int count, Polygon2d* hull) {
-  std::sort(points, points + count, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+bool lexicographicLess(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+}
+
+// Andrew's monotone chain over points already in lexicographic order.
+void convexHullOfSorted(const Eigen::Vector2d* points, int count, Polygon2d* hull) {
   int k = 0;
   for (int i = 0; i < count; ++i) {
     while (k >= 2 && cross(hull->points[k - 2], hull->points[k - 1], points[i]) <= 0) --k;
@@ -37,6 +38,37 @@ void convexHull(Eigen::Vector2d* points, int count, Polygon2d* hull) {
     hull->points[k++] = points[i];
   }
   hull->size = std::max(k - 1, 0);
+}
+
+// The vertices of a convex polygon (given in cyclic order) sorted by x in linear time: its two
+// chains from the leftmost to the rightmost vertex are each monotone in x, so they merge.
+void sortConvexRing(const Eigen::Vector2d* ring, int count, Eigen::Vector2d* out) {
+  int leftmost = 0, rightmost = 0;
+  for (int i = 1; i < count; ++i) {
+    if (lexicographicLess(ring[i], ring[leftmost])) leftmost = i;
+    if (lexicographicLess(ring[rightmost], ring[i])) rightmost = i;
+  }
+  std::array<Eigen::Vector2d, kMaxPolygonPoints> forward, backward;
+  int forward_count = 0, backward_count = 0;
+  for (int i = leftmost;; i = (i + 1) % count) {
+    forward[forward_count++] = ring[i];
+    if (i == rightmost) break;
+  }
+  for (int i = (leftmost + count - 1) % count; i != rightmost; i = (i + count - 1) % count) {
+    backward[backward_count++] = ring[i];
+  }
+  std::merge(forward.begin(), forward.begin() + forward_count, backward.begin(),
+             backward.begin() + backward_count, out, lexicographicLess);
+}
+
+// Lexicographic order for a nearly sorted array (ties of x within a chain): insertion sort.
+void finishSort(Eigen::Vector2d* points, int count) {
+  for (int i = 1; i < count; ++i) {
+    const Eigen::Vector2d value = points[i];
+    int j = i;
+    for (; j > 0 && lexicographicLess(value, points[j - 1]); --j) points[j] = points[j - 1];
+    points[j] = value;
+  }
 }
 
 }  // namespace
@@ -139,11 +171,14 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
         const Eigen::Vector3d u = axis.unitOrthogonal();
         const Eigen::Vector3d v = axis.normalized().cross(u);
         const double radius = shape.radius * polygon_radius_scale_;
-        for (int i = 0; i < circle_segments_; ++i) {
+        // Ring of end a in [0, n), ring of end b in [n, 2n), each in cyclic order.
+        const int n = circle_segments_;
+        for (int i = 0; i < n; ++i) {
           const Eigen::Vector3d offset = radius * (circle_cos_[i] * u + circle_sin_[i] * v);
-          camera_points[point_count++] = a + offset;
-          camera_points[point_count++] = b + offset;
+          camera_points[i] = a + offset;
+          camera_points[n + i] = b + offset;
         }
+        point_count = 2 * n;
       } else {  // kBox
         std::array<Eigen::Vector3d, 4> corners;
         Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -169,7 +204,20 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
       for (int i = 0; i < point_count; ++i) {
         image_points[i] = camera.projectCameraPoint(camera_points[i]);
       }
-      convexHull(image_points.data(), point_count, &polygon);
+      if (shape.kind == ShapeKind::kCylinder) {
+        // Each end ring projects to a convex polygon: sort both in linear time and merge,
+        // instead of sorting all 2n points (the hull was most of the rendering time).
+        const int n = circle_segments_;
+        std::array<Eigen::Vector2d, kMaxPolygonPoints> ring_a, ring_b;
+        sortConvexRing(image_points.data(), n, ring_a.data());
+        sortConvexRing(image_points.data() + n, n, ring_b.data());
+        std::merge(ring_a.begin(), ring_a.begin() + n, ring_b.begin(), ring_b.begin() + n,
+                   image_points.begin(), lexicographicLess);
+        finishSort(image_points.data(), point_count);
+      } else {
+        std::sort(image_points.begin(), image_points.begin() + point_count, lexicographicLess);
+      }
+      convexHullOfSorted(image_points.data(), point_count, &polygon);
     }
     if (polygon.size < 3) continue;
 

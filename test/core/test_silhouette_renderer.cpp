@@ -156,3 +156,23 @@ TEST(SilhouetteRenderer, InvalidJointDropsOnlyItsShapes) {
   EXPECT_LT(relativeError(full.area() - without_foot.area(), shank_px), 0.15)
       << full.area() << " vs " << without_foot.area();
 }
+
+TEST(SilhouetteRenderer, MirroredSkeletonCoversExactlyTheSamePixels) {
+  // The fusion engine relies on this to score a mirrored hypothesis without rendering it.
+  Skeleton skeleton;
+  skeleton.confidences.fill(1.0);
+  const unsigned seed = 11;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  const double heights[kJointCount] = {1.65, 1.48, 1.2, 1.45, 1.2, 0.95, 1.45, 1.2, 0.95,
+                                       0.95, 0.5,  0.05, 0.95, 0.5,  0.05};
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    skeleton.positions[joint] =
+        Eigen::Vector3d(jitter(random), 0.9 - heights[joint] + jitter(random), 2.5 + jitter(random));
+  }
+  const SilhouetteRenderer renderer;
+  const BinaryMask original = renderer.renderMask(skeleton, vgaCamera());
+  const BinaryMask swapped = renderer.renderMask(mirrored(skeleton), vgaCamera());
+  EXPECT_GT(original.area(), 5000);
+  EXPECT_EQ(xorCount(original, swapped), 0) << "seed " << seed;
+}

@@ -100,10 +100,18 @@ class FusionEngine {
     std::vector<Hypothesis> hypotheses;
   };
 
+  // One sensor's input after the checks of sanitise().
+  struct SensorState {
+    bool has_skeleton = false;
+    Skeleton skeleton;  // NaN joints zeroed and invalid, confidences in 0..1, then completed
+    bool mask_usable = false;
+  };
+
   void reinitialise();
   void sanitise(const std::vector<SensorInput>& inputs, std::vector<std::string>* warnings);
-  void prepareViews(std::vector<std::string>* warnings);
-  FusionOutput fuseWithTrellis(double stamp, FusionOutput output);
+  void prepareViews(const std::vector<SensorInput>& inputs);
+  FusionOutput fuseWithTrellis(double stamp, const std::vector<SensorInput>& inputs,
+                               FusionOutput output);
 
   FusionParams params_;
   ObservationModel observation_model_;
@@ -121,8 +129,12 @@ class FusionEngine {
   FusionStats stats_;
 
   // Per-frame scratch, kept to avoid reallocation.
-  std::vector<SensorInput> inputs_;
-  std::vector<SensorView> views_;
+  std::vector<SensorState> sensors_;
+  std::vector<SensorView> views_;  // the first view_count_ are this frame's
+  int view_count_ = 0;
+  BinaryMask shrunk_mask_;
+  std::vector<const Skeleton*> sensor_skeletons_;
+  std::vector<double> sensor_costs_;
   std::vector<Skeleton> measurements_;
   std::vector<double> observation_costs_;
   std::vector<Hypothesis> candidates_;

@@ -37,6 +37,10 @@ class ObservationModel {
   double sensorCost(double normalised_xor) const;
   // Eq. 6 summed over the views; `scratch` is reused between calls to avoid allocation.
   double cost(const Skeleton& hypothesis, const std::vector<SensorView>& views,
+              Silhouette* scratch) const {
+    return cost(hypothesis, views.data(), static_cast<int>(views.size()), scratch);
+  }
+  double cost(const Skeleton& hypothesis, const SensorView* views, int view_count,
               Silhouette* scratch) const;
 
   const ObservationParams& params() const { return params_; }
