@@ -15,13 +15,14 @@ mu: 0.1      # default 0.1
 sigma: 0.1   # default 0.1
 
 # Dynamic model (paper eq. 7): per-joint RMS speed per axis (m/s), times sigma_scale, plus the
-# hypotheses' own noise in quadrature (see dynamic_model.h). Order: head, neck, torso,
+# noise of both hypotheses in quadrature (see dynamic_model.h). Order: head, neck, torso,
 # l_shoulder, l_elbow, l_hand, r_shoulder, r_elbow, r_hand, l_hip, l_knee, l_foot, r_hip,
 # r_knee, r_foot.
 joint_speed_sigmas: [0.35, 0.35, 0.35, 0.40, 0.60, 0.90, 0.40, 0.60, 0.90,
                      0.35, 0.55, 0.80, 0.35, 0.55, 0.80]
 sigma_scale: 1.0            # default 1.0
-dynamic_noise_floor: 0.03   # m, default 0.03
+dynamic_noise_floor: 0.02   # m, least noise of any hypothesis; default 0.02
+sensor_jitter_at_2m: 0.02   # m, per-axis joint noise of a sensor at 2 m, grows with depth^2; default 0.02
 
 # Kalman filter with rejection (paper section 3.6); values hold for a step of reference_step
 # seconds and are rescaled to the real step.

@@ -34,16 +34,25 @@ DynamicModel::DynamicModel(const JointSigmas& speed_sigmas, double scale, double
   }
 }
 
-double DynamicModel::sigma(int joint, double dt) const {
+double DynamicModel::sigma(int joint, double dt, double previous_noise, double next_noise) const {
   const double motion = scale_ * speed_sigmas_[joint] * dt;
-  return std::sqrt(motion * motion + noise_floor_ * noise_floor_);
+  const double a = std::max(previous_noise, noise_floor_);
+  const double b = std::max(next_noise, noise_floor_);
+  return std::sqrt(motion * motion + a * a + b * b);
 }
 
 double DynamicModel::cost(const Skeleton& previous, const Skeleton& next, double dt) const {
+  JointNoise floor;
+  floor.fill(noise_floor_);
+  return cost(previous, floor, next, floor, dt);
+}
+
+double DynamicModel::cost(const Skeleton& previous, const JointNoise& previous_noise,
+                          const Skeleton& next, const JointNoise& next_noise, double dt) const {
   double total = 0.0;
   for (int joint = 0; joint < kJointCount; ++joint) {
     if (!previous.isValid(joint) || !next.isValid(joint)) continue;
-    const double s = sigma(joint, dt);
+    const double s = sigma(joint, dt, previous_noise[joint], next_noise[joint]);
     total += (next.positions[joint] - previous.positions[joint]).squaredNorm() / (s * s);
   }
   return total;

@@ -63,6 +63,8 @@ std::string FusionParams::validationError() const {
     error << "observation mu " << observation.mu << " must be a number";
   } else if (!(sigma_scale > 0.0)) {
     error << "sigma_scale " << sigma_scale << " must be positive";
+  } else if (!(sensor_jitter_at_2m >= 0.0)) {
+    error << "sensor_jitter_at_2m " << sensor_jitter_at_2m << " m must not be negative";
   } else if (!(dynamic_noise_floor >= 0.0)) {
     error << "dynamic_noise_floor " << dynamic_noise_floor << " m must not be negative";
   } else if (!(kalman.gate > 0.0)) {
@@ -264,9 +266,12 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
     }
   }
   measurements_.clear();
-  for (SensorState& sensor : sensors_) {
+  for (size_t k = 0; k < sensors_.size(); ++k) {
+    SensorState& sensor = sensors_[k];
     if (!sensor.has_skeleton) continue;
     measurements_.push_back(sensor.skeleton);
+    sensor.noise =
+        sensorJointNoise(sensor.skeleton, inputs[k].camera, params_.sensor_jitter_at_2m);
     sensor.skeleton = completedSkeleton(sensor.skeleton, fallback);
   }
 
@@ -309,7 +314,8 @@ FusionOutput FusionEngine::fuseWithTrellis(double stamp, const std::vector<Senso
 
   sensor_skeletons_.clear();
   for (const SensorState& sensor : sensors_) {
-    sensor_skeletons_.push_back(sensor.has_skeleton ? &sensor.skeleton : nullptr);
+    sensor_skeletons_.push_back(
+        SensorSkeleton{sensor.has_skeleton ? &sensor.skeleton : nullptr, sensor.noise});
   }
   HypothesisOptions options;
   options.mirrored_sensors = params_.method == FusionMethod::kFullMirror;
@@ -318,8 +324,11 @@ FusionOutput FusionEngine::fuseWithTrellis(double stamp, const std::vector<Senso
                                         ? kalman1_.estimate()
                                         : kalman1_.prediction();
 
-  buildHypotheses(sensor_skeletons_, options.kalman ? &kalman_skeleton : nullptr, options,
-                  &candidates_);
+  // The filter's output is smooth: its noise is the floor (its covariance reflects the
+  // paper's large R, not the jitter of its estimate).
+  const JointNoise kalman_noise{};
+  buildHypotheses(sensor_skeletons_, options.kalman ? &kalman_skeleton : nullptr, kalman_noise,
+                  options, &candidates_);
   if (candidates_.empty()) return output;  // nothing to choose from: no estimate
   // The slot after the newest holds the oldest frame of the window, which this one replaces.
   const int slot = (history_newest_ + 1) % params_.window;
@@ -348,8 +357,9 @@ FusionOutput FusionEngine::fuseWithTrellis(double stamp, const std::vector<Senso
       smoother_.storedFrames() > 0 ? &history_[history_newest_] : nullptr;
   const double dt = previous != nullptr ? stamp - previous->stamp : 0.0;
   smoother_.addFrame(observation_costs_, [&](int from, int to) {
-    return dynamic_model_.cost(previous->hypotheses[from].skeleton,
-                               frame.hypotheses[to].skeleton, dt);
+    const Hypothesis& a = previous->hypotheses[from];
+    const Hypothesis& b = frame.hypotheses[to];
+    return dynamic_model_.cost(a.skeleton, a.noise, b.skeleton, b.noise, dt);
   });
   history_newest_ = slot;
 

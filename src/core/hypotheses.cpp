@@ -24,26 +24,45 @@ Skeleton completedSkeleton(const Skeleton& skeleton, const Skeleton& fallback) {
   return completed;
 }
 
-void buildHypotheses(const std::vector<const Skeleton*>& sensor_skeletons, const Skeleton* kalman,
-                     const HypothesisOptions& options, std::vector<Hypothesis>* out) {
+JointNoise sensorJointNoise(const Skeleton& skeleton, const PinholeCamera& camera,
+                            double jitter_at_2m) {
+  JointNoise noise;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (!skeleton.isValid(joint)) {
+      noise[joint] = kFilledJointNoise;
+      continue;
+    }
+    const double depth = camera.toCamera(skeleton.positions[joint]).z();
+    noise[joint] = jitter_at_2m * (depth / 2.0) * (depth / 2.0);
+  }
+  return noise;
+}
+
+void buildHypotheses(const std::vector<SensorSkeleton>& sensors, const Skeleton* kalman,
+                     const JointNoise& kalman_noise, const HypothesisOptions& options,
+                     std::vector<Hypothesis>* out) {
   out->clear();
-  const int sensor_count = static_cast<int>(sensor_skeletons.size());
+  const int sensor_count = static_cast<int>(sensors.size());
   if (options.sensors) {
     for (int k = 0; k < sensor_count; ++k) {
-      const Skeleton* skeleton = sensor_skeletons[k];
+      const Skeleton* skeleton = sensors[k].skeleton;
       if (skeleton == nullptr || skeleton->validJointCount() == 0) continue;
-      out->push_back(Hypothesis{HypothesisKind::kSensor, k, *skeleton});
+      out->push_back(Hypothesis{HypothesisKind::kSensor, k, *skeleton, sensors[k].noise});
     }
   }
   if (options.mirrored_sensors) {
     for (int k = 0; k < sensor_count; ++k) {
-      const Skeleton* skeleton = sensor_skeletons[k];
+      const Skeleton* skeleton = sensors[k].skeleton;
       if (skeleton == nullptr || skeleton->validJointCount() == 0) continue;
-      out->push_back(Hypothesis{HypothesisKind::kMirroredSensor, k, mirrored(*skeleton)});
+      JointNoise noise;
+      for (int joint = 0; joint < kJointCount; ++joint) {
+        noise[mirroredJoint(joint)] = sensors[k].noise[joint];
+      }
+      out->push_back(Hypothesis{HypothesisKind::kMirroredSensor, k, mirrored(*skeleton), noise});
     }
   }
   if (options.kalman && kalman != nullptr && kalman->validJointCount() > 0) {
-    out->push_back(Hypothesis{HypothesisKind::kKalman, -1, *kalman});
+    out->push_back(Hypothesis{HypothesisKind::kKalman, -1, *kalman, kalman_noise});
   }
 }
 

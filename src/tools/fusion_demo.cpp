@@ -3,7 +3,7 @@
 // the same frames and compared with the truth, as the paper's Figure 4.
 //   fusion_demo [--duration S] [--seed N] [--sensors K] [--rate HZ]
 //               [--mu X] [--sigma X] [--sigma-scale X] [--noise-floor M] [--gate G]
-//               [--kalman-predicted 0|1]
+//               [--sensor-jitter M] [--kalman-predicted 0|1]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -61,6 +61,8 @@ bool parseOptions(int argc, char** argv, Options* options) {
       options->fusion.sigma_scale = value;
     } else if (flag == "--noise-floor") {
       options->fusion.dynamic_noise_floor = value;
+    } else if (flag == "--sensor-jitter") {
+      options->fusion.sensor_jitter_at_2m = value;
     } else if (flag == "--gate") {
       options->fusion.kalman.gate = value;
     } else if (flag == "--kalman-predicted") {
@@ -91,8 +93,8 @@ int main(int argc, char** argv) {
   Options options;
   if (!parseOptions(argc, argv, &options)) {
     std::cerr << "usage: fusion_demo [--duration S=20] [--seed N=1] [--sensors K=3] [--rate HZ=30]\n"
-                 "         [--mu 0.1] [--sigma 0.1] [--sigma-scale 1] [--noise-floor 0.03]\n"
-                 "         [--gate 2] [--kalman-predicted 0]\n";
+                 "         [--mu 0.1] [--sigma 0.1] [--sigma-scale 1] [--noise-floor 0.02]\n"
+                 "         [--sensor-jitter 0.02] [--gate 2] [--kalman-predicted 0]\n";
     return 2;
   }
   sf::SyntheticSceneParams scene_params;

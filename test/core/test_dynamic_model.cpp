@@ -15,21 +15,27 @@ Skeleton still() {
 }
 }  // namespace
 
-TEST(DynamicModel, CostIsEquationSevenWithTheNoiseFloor) {
+TEST(DynamicModel, CostIsEquationSevenWithTheNoiseOfBothEnds) {
   JointSigmas speeds;
   speeds.fill(0.9);
   const DynamicModel model(speeds, 1.0, 0.03);
   const double dt = 1.0 / 30.0;
-  // sigma^2 = (0.9 / 30)^2 + 0.03^2 = 0.0009 + 0.0009.
-  EXPECT_NEAR(model.sigma(kLeftHand, dt), std::sqrt(0.0018), 1e-12);
+  // sigma^2 = (0.9 / 30)^2 + 0.03^2 + 0.03^2 = 3 * 0.0009 (both ends at the floor).
+  EXPECT_NEAR(model.sigma(kLeftHand, dt), std::sqrt(0.0027), 1e-12);
   Skeleton next = still();
   next.positions[kLeftHand] += Eigen::Vector3d(0.03, 0.0, 0.0);
   next.positions[kHead] += Eigen::Vector3d(0.0, 0.03, 0.03);
-  // 0.0009 / 0.0018 + 0.0018 / 0.0018
-  EXPECT_NEAR(model.cost(still(), next, dt), 1.5, 1e-9);
+  // 0.0009 / 0.0027 + 0.0018 / 0.0027
+  EXPECT_NEAR(model.cost(still(), next, dt), 1.0, 1e-9);
+  // With the next skeleton's head noise at 0.06 m: 0.0018 / (0.0009 * 2 + 0.0036).
+  JointNoise floor, noisy;
+  floor.fill(0.0);
+  noisy.fill(0.01);  // below the floor: raised to it
+  noisy[kHead] = 0.06;
+  EXPECT_NEAR(model.cost(still(), floor, next, noisy, dt), 1.0 / 3.0 + 0.0018 / 0.0054, 1e-9);
   // An invalid joint is left out.
   next.confidences[kHead] = 0.0;
-  EXPECT_NEAR(model.cost(still(), next, dt), 0.5, 1e-9);
+  EXPECT_NEAR(model.cost(still(), next, dt), 1.0 / 3.0, 1e-9);
 }
 
 TEST(DynamicModel, WithoutFloorSigmaScalesWithTheStep) {

@@ -83,15 +83,16 @@ TEST(FusionEngine, KalmanZeroIsTheOrderZeroFilterOfAllSensors) {
   }
 }
 
-// Sensor 1 gives the mirrored truth; the masks are the true body (they cannot tell a swap).
-// After 30 frames the good sensor 0 loses the person. Returns the number of swapped outputs.
+// Both sensors agree for 10 frames; then sensor 1 gives the mirrored truth (the masks, the true
+// body, cannot tell a swap); after 30 frames the good sensor 0 loses the person. Returns the
+// number of swapped outputs.
 int swappedOutputs(FusionMethod method) {
   FusionEngine engine(paramsFor(method));
   int swapped_outputs = 0;
   for (int f = 0; f < 60; ++f) {
     const double t = f / 30.0;
     std::vector<SensorInput> inputs = twoSensorFrame(t, {0.0, 0.0, 0.0});
-    inputs[1].skeleton = mirrored(walkingSkeleton(t));
+    if (f >= 10) inputs[1].skeleton = mirrored(walkingSkeleton(t));
     if (f >= 30) inputs[0].has_skeleton = false;
     const FusionOutput output = engine.process(t, inputs);
     if (!output.valid) return -1;

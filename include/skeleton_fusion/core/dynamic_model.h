@@ -2,12 +2,13 @@
 //   cost(l_{t-1} -> l_t) = sum_j |Y_t^j - Y_{t-1}^j|^2 / sigma_j^2,
 // with sigma_j the spread of that joint's frame-to-frame displacement on ground truth.
 // The package stores sigma_j as a speed (metres per second, per axis) so that one set of values
-// serves any frame rate, and (beyond the paper) adds the hypotheses' own measurement noise in
-// quadrature: the displacement between two noisy skeletons spreads by the motion and by the
-// noise of both ends, so
-//   sigma_j(dt) = sqrt( (scale * speed_j * dt)^2 + noise_floor^2 ).
-// Without the floor, at 30 Hz the jitter of a sensor skeleton alone costs more than any
-// observation difference, and the smoothest hypothesis wins whatever the masks say.
+// serves any frame rate, and (beyond the paper) adds the measurement noise of both hypotheses
+// in quadrature: the displacement between two noisy skeletons spreads by the motion and by the
+// noise of both ends,
+//   sigma_j^2 = (scale * speed_j * dt)^2 + noise_{t-1,j}^2 + noise_{t,j}^2,
+// each noise at least noise_floor. Without it, at 30 Hz the jitter of a distant sensor alone
+// costs more than any observation difference, and the quietest hypothesis wins whatever the
+// masks say.
 #pragma once
 
 #include <array>
@@ -18,21 +19,28 @@
 namespace skeleton_fusion::core {
 
 using JointSigmas = std::array<double, kJointCount>;
+// Per-axis standard deviation of a hypothesis' joint noise (metres).
+using JointNoise = std::array<double, kJointCount>;
 
-// Per-axis RMS joint speeds (m/s) of everyday motion, fitted by fitJointSpeedSigmas on the
-// package's synthetic walking, squat and arm sequences; a rig can refit them on its own MoCap.
+// Round per-axis RMS joint speeds (m/s) of everyday motion such as walking; a rig should refit
+// them on its own MoCap recordings with fitJointSpeedSigmas.
 JointSigmas defaultJointSpeedSigmas();
 
 class DynamicModel {
  public:
+  static constexpr double kDefaultNoiseFloor = 0.02;  // m
+
   explicit DynamicModel(const JointSigmas& speed_sigmas = defaultJointSpeedSigmas(),
                         double scale = 1.0, double noise_floor = kDefaultNoiseFloor);
-  static constexpr double kDefaultNoiseFloor = 0.03;  // m
 
-  // Eq. 7 between two skeletons dt seconds apart; joints invalid in either are left out.
+  // Eq. 7 between two skeletons dt seconds apart, both with the floor noise; joints invalid in
+  // either are left out.
   double cost(const Skeleton& previous, const Skeleton& next, double dt) const;
-  // sigma_j for a time step dt (metres).
-  double sigma(int joint, double dt) const;
+  // The same with each hypothesis' own joint noise (raised to the floor where below it).
+  double cost(const Skeleton& previous, const JointNoise& previous_noise, const Skeleton& next,
+              const JointNoise& next_noise, double dt) const;
+  // sigma_j (metres) for a step dt between two hypotheses with the given noises.
+  double sigma(int joint, double dt, double previous_noise = 0.0, double next_noise = 0.0) const;
 
   const JointSigmas& speedSigmas() const { return speed_sigmas_; }
   double scale() const { return scale_; }

@@ -38,6 +38,7 @@ struct FusionParams {
   JointSigmas joint_speed_sigmas = defaultJointSpeedSigmas();  // eq. 7, m/s per axis
   double sigma_scale = 1.0;            // multiplies every sigma_j
   double dynamic_noise_floor = DynamicModel::kDefaultNoiseFloor;  // m, see dynamic_model.h
+  double sensor_jitter_at_2m = 0.02;  // m, per-axis joint noise of a sensor at 2 m (grows with z^2)
   KalmanParams kalman;                 // section 3.6, gate included
   KalmanHypothesisSource kalman_source = KalmanHypothesisSource::kUpdated;
   int render_width = 160;  // masks wider than this are shrunk by an integer factor first
@@ -105,6 +106,7 @@ class FusionEngine {
     bool has_skeleton = false;
     Skeleton skeleton;  // NaN joints zeroed and invalid, confidences in 0..1, then completed
     bool mask_usable = false;
+    JointNoise noise{};  // expected noise of each joint (sensorJointNoise)
   };
 
   void reinitialise();
@@ -133,7 +135,7 @@ class FusionEngine {
   std::vector<SensorView> views_;  // the first view_count_ are this frame's
   int view_count_ = 0;
   BinaryMask shrunk_mask_;
-  std::vector<const Skeleton*> sensor_skeletons_;
+  std::vector<SensorSkeleton> sensor_skeletons_;
   std::vector<double> sensor_costs_;
   std::vector<Skeleton> measurements_;
   std::vector<double> observation_costs_;

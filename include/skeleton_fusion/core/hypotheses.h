@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "skeleton_fusion/core/dynamic_model.h"
+#include "skeleton_fusion/core/pinhole_camera.h"
 #include "skeleton_fusion/core/skeleton_model.h"
 
 namespace skeleton_fusion::core {
@@ -18,6 +20,7 @@ struct Hypothesis {
   HypothesisKind kind = HypothesisKind::kSensor;
   int sensor = -1;  // index of the sensor it comes from; -1 for the Kalman hypothesis
   Skeleton skeleton;
+  JointNoise noise{};  // expected per-axis noise of each joint (m), for the dynamic model
 };
 
 struct HypothesisOptions {
@@ -31,13 +34,29 @@ struct HypothesisOptions {
 // and compared joint by joint.
 constexpr double kFilledJointConfidence = 0.05;
 
+// Expected noise of a filled joint (m): it is a guess, not a measurement.
+constexpr double kFilledJointNoise = 0.10;
+
+// Noise of a depth sensor's joints: Kinect-class depth error grows with the square of the
+// distance, so noise_j = jitter_at_2m * (z_j / 2 m)^2 with z_j the joint's depth in that
+// sensor; joints invalid in the skeleton get kFilledJointNoise.
+JointNoise sensorJointNoise(const Skeleton& skeleton, const PinholeCamera& camera,
+                            double jitter_at_2m);
+
 // Copies `skeleton` and fills its invalid joints from the valid joints of `fallback`.
 Skeleton completedSkeleton(const Skeleton& skeleton, const Skeleton& fallback);
 
-// Appends this frame's hypotheses to `out` (cleared first). sensor_skeletons[k] is null when
-// sensor k gave no skeleton; kalman is null when the filter has no estimate. Skeletons without
-// any valid joint are left out.
-void buildHypotheses(const std::vector<const Skeleton*>& sensor_skeletons, const Skeleton* kalman,
-                     const HypothesisOptions& options, std::vector<Hypothesis>* out);
+// One sensor's skeleton and its joint noise; skeleton is null when the sensor gave none.
+struct SensorSkeleton {
+  const Skeleton* skeleton = nullptr;
+  JointNoise noise{};
+};
+
+// Appends this frame's hypotheses to `out` (cleared first); kalman is null when the filter has
+// no estimate. Skeletons without any valid joint are left out. A mirrored hypothesis carries
+// its sensor's noise, mirrored with it.
+void buildHypotheses(const std::vector<SensorSkeleton>& sensors, const Skeleton* kalman,
+                     const JointNoise& kalman_noise, const HypothesisOptions& options,
+                     std::vector<Hypothesis>* out);
 
 }  // namespace skeleton_fusion::core
