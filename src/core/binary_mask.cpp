@@ -1,6 +1,7 @@
 #include "skeleton_fusion/core/binary_mask.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -72,21 +73,32 @@ void RowPrefixCounts::assign(const BinaryMask& mask) {
   width_ = mask.width;
   height_ = mask.height;
   total_ = 0;
-  // Bounding box of the set pixels, from a per-row and a per-column OR (straight, vectorisable
-  // passes; a search from both ends of each row cost more than the counts themselves).
+  // Bounding box of the set pixels, from a per-row and a per-column OR taken 8 bytes at a time
+  // (a search from both ends of each row cost more than the counts themselves).
+  const int words = width_ / 8;
   column_any_.assign(width_, 0);
+  column_words_.assign(words, 0);
   box_y_begin_ = height_;
   box_y_end_ = 0;
   for (int y = 0; y < height_; ++y) {
     const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * width_];
-    uint8_t any = 0;
-    for (int x = 0; x < width_; ++x) {
+    uint64_t any = 0;
+    for (int w = 0; w < words; ++w) {
+      uint64_t word;
+      std::memcpy(&word, row + 8 * w, sizeof(word));
+      any |= word;
+      column_words_[w] |= word;
+    }
+    for (int x = 8 * words; x < width_; ++x) {
       any |= row[x];
       column_any_[x] |= row[x];
     }
     if (any == 0) continue;
     box_y_begin_ = std::min(box_y_begin_, y);
     box_y_end_ = y + 1;
+  }
+  for (int w = 0; w < words; ++w) {
+    std::memcpy(&column_any_[8 * w], &column_words_[w], sizeof(uint64_t));
   }
   box_x_begin_ = 0;
   while (box_x_begin_ < width_ && column_any_[box_x_begin_] == 0) ++box_x_begin_;

@@ -22,6 +22,16 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
+// floor and ceil to int without the libm calls (baseline x86-64 has no rounding instruction);
+// pixel coordinates are clamped first, so a point close to the camera plane cannot overflow.
+constexpr double kCoordinateLimit = 1e6;
+int floorToInt(double value) {
+  value = std::min(std::max(value, -kCoordinateLimit), kCoordinateLimit);
+  const int truncated = static_cast<int>(value);
+  return truncated - (value < truncated ? 1 : 0);
+}
+int ceilToInt(double value) { return -floorToInt(-value); }
+
 bool lexicographicLess(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
 }
@@ -106,19 +116,36 @@ BinaryMask Silhouette::toMask() const {
 }
 
 SilhouetteRenderer::SilhouetteRenderer(std::vector<BodyShape> shapes, int circle_segments)
-    : shapes_(std::move(shapes)), circle_segments_(circle_segments) {
-  if (circle_segments_ < 6 || 2 * circle_segments_ > kMaxPolygonPoints) {
+    : shapes_(std::move(shapes)) {
+  if (circle_segments < 8 || 2 * circle_segments > kMaxPolygonPoints) {
     throw std::invalid_argument("SilhouetteRenderer: circle_segments " +
-                                std::to_string(circle_segments_) + " is outside 6.." +
+                                std::to_string(circle_segments) + " is outside 8.." +
                                 std::to_string(kMaxPolygonPoints / 2));
   }
-  const double step = 2.0 * M_PI / circle_segments_;
-  // A regular n-gon of circumradius R has area n/2 R^2 sin(2 pi / n): scale R to match pi r^2.
-  polygon_radius_scale_ = std::sqrt(2.0 * M_PI / (circle_segments_ * std::sin(step)));
-  for (int i = 0; i < circle_segments_; ++i) {
-    circle_cos_.push_back(std::cos(i * step));
-    circle_sin_.push_back(std::sin(i * step));
+  for (int segments : {8, 12, 16, circle_segments}) {
+    if (segments > circle_segments || (!circles_.empty() && circles_.back().segments >= segments)) {
+      continue;
+    }
+    CirclePolygon circle;
+    circle.segments = segments;
+    const double step = 2.0 * M_PI / segments;
+    // A regular n-gon of circumradius R has area n/2 R^2 sin(2 pi / n): scale R to match pi r^2.
+    circle.radius_scale = std::sqrt(2.0 * M_PI / (segments * std::sin(step)));
+    // Its sides fall short of the circle by at most the sagitta r (1 - cos(pi / n)).
+    circle.sagitta_per_radius = 1.0 - std::cos(M_PI / segments);
+    for (int i = 0; i < segments; ++i) {
+      circle.cos.push_back(std::cos(i * step));
+      circle.sin.push_back(std::sin(i * step));
+    }
+    circles_.push_back(std::move(circle));
   }
+}
+
+const SilhouetteRenderer::CirclePolygon& SilhouetteRenderer::circleFor(double radius_px) const {
+  for (const CirclePolygon& circle : circles_) {
+    if (circle.sagitta_per_radius * radius_px <= kMaxOutlineError) return circle;
+  }
+  return circles_.back();
 }
 
 void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& camera,
@@ -133,6 +160,7 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
   out->row_min_x_.resize(height);
   out->row_max_x_.resize(height);
 
+  const double focal = std::max(camera.intrinsics().fx, camera.intrinsics().fy);
   std::array<Eigen::Vector3d, kMaxPolygonPoints> camera_points;
   std::array<Eigen::Vector2d, kMaxPolygonPoints> image_points;
   Polygon2d polygon;
@@ -140,6 +168,7 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
   for (const BodyShape& shape : shapes_) {
     // 1. The shape's outline points, in the optical frame (or directly in the image).
     int point_count = 0;
+    int ring_segments = 0;
     bool in_front = true;
     bool joints_valid = true;
     const int joint_count = shape.kind == ShapeKind::kSphere ? 1
@@ -156,12 +185,13 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
       const double angular_radius =
           shape.radius / std::sqrt(centre.squaredNorm() - shape.radius * shape.radius);
       const Eigen::Vector2d centre_pixel = camera.projectCameraPoint(centre);
-      const double rx = camera.intrinsics().fx * angular_radius * polygon_radius_scale_;
-      const double ry = camera.intrinsics().fy * angular_radius * polygon_radius_scale_;
-      for (int i = 0; i < circle_segments_; ++i) {
-        polygon.points[i] = centre_pixel + Eigen::Vector2d(rx * circle_cos_[i], ry * circle_sin_[i]);
+      const CirclePolygon& circle = circleFor(focal * angular_radius);
+      const double rx = camera.intrinsics().fx * angular_radius * circle.radius_scale;
+      const double ry = camera.intrinsics().fy * angular_radius * circle.radius_scale;
+      for (int i = 0; i < circle.segments; ++i) {
+        polygon.points[i] = centre_pixel + Eigen::Vector2d(rx * circle.cos[i], ry * circle.sin[i]);
       }
-      polygon.size = circle_segments_;
+      polygon.size = circle.segments;
     } else {
       if (shape.kind == ShapeKind::kCylinder) {
         const Eigen::Vector3d a = camera.toCamera(skeleton.positions[shape.joints[0]]);
@@ -170,11 +200,16 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
         if (axis.norm() < 1e-9) axis = Eigen::Vector3d::UnitZ();
         const Eigen::Vector3d u = axis.unitOrthogonal();
         const Eigen::Vector3d v = axis.normalized().cross(u);
-        const double radius = shape.radius * polygon_radius_scale_;
+        const double nearest = std::min(a.z(), b.z()) - shape.radius;
+        if (nearest <= kNearClip) continue;
+        // As few ring points as keep the outline within kMaxOutlineError pixels.
+        const CirclePolygon& circle = circleFor(focal * shape.radius / nearest);
+        ring_segments = circle.segments;
+        const double radius = shape.radius * circle.radius_scale;
         // Ring of end a in [0, n), ring of end b in [n, 2n), each in cyclic order.
-        const int n = circle_segments_;
+        const int n = ring_segments;
         for (int i = 0; i < n; ++i) {
-          const Eigen::Vector3d offset = radius * (circle_cos_[i] * u + circle_sin_[i] * v);
+          const Eigen::Vector3d offset = radius * (circle.cos[i] * u + circle.sin[i] * v);
           camera_points[i] = a + offset;
           camera_points[n + i] = b + offset;
         }
@@ -207,7 +242,7 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
       if (shape.kind == ShapeKind::kCylinder) {
         // Each end ring projects to a convex polygon: sort both in linear time and merge,
         // instead of sorting all 2n points (the hull was most of the rendering time).
-        const int n = circle_segments_;
+        const int n = ring_segments;
         std::array<Eigen::Vector2d, kMaxPolygonPoints> ring_a, ring_b;
         sortConvexRing(image_points.data(), n, ring_a.data());
         sortConvexRing(image_points.data() + n, n, ring_b.data());
@@ -228,8 +263,8 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
       min_y = std::min(min_y, polygon.points[i].y());
       max_y = std::max(max_y, polygon.points[i].y());
     }
-    const int first_row = std::max(0, static_cast<int>(std::ceil(min_y)));
-    const int last_row = std::min(height - 1, static_cast<int>(std::floor(max_y)));
+    const int first_row = std::max(0, ceilToInt(min_y));
+    const int last_row = std::min(height - 1, floorToInt(max_y));
     if (first_row > last_row) continue;
     for (int y = first_row; y <= last_row; ++y) {
       out->row_min_x_[y] = std::numeric_limits<double>::infinity();
@@ -240,8 +275,8 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
       const Eigen::Vector2d& q = polygon.points[(i + 1) % polygon.size];
       const double edge_min_y = std::min(p.y(), q.y());
       const double edge_max_y = std::max(p.y(), q.y());
-      const int edge_first = std::max(first_row, static_cast<int>(std::ceil(edge_min_y)));
-      const int edge_last = std::min(last_row, static_cast<int>(std::floor(edge_max_y)));
+      const int edge_first = std::max(first_row, ceilToInt(edge_min_y));
+      const int edge_last = std::min(last_row, floorToInt(edge_max_y));
       if (q.y() == p.y()) {
         if (edge_first == edge_last) {
           for (double x : {p.x(), q.x()}) {
@@ -259,8 +294,8 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
       }
     }
     for (int y = first_row; y <= last_row; ++y) {
-      const int begin = std::max(0, static_cast<int>(std::ceil(out->row_min_x_[y])));
-      const int end = std::min(width, static_cast<int>(std::floor(out->row_max_x_[y])) + 1);
+      const int begin = std::max(0, ceilToInt(out->row_min_x_[y]));
+      const int end = std::min(width, floorToInt(out->row_max_x_[y]) + 1);
       if (begin >= end) continue;
       out->raw_spans_[static_cast<size_t>(y) * shape_count + out->raw_counts_[y]++] =
           PixelSpan{begin, end};

@@ -63,7 +63,8 @@ class RowPrefixCounts {
   int box_x_begin_ = 0, box_x_end_ = 0, box_y_begin_ = 0, box_y_end_ = 0;
   int box_stride_ = 1;
   std::vector<int> prefix_;  // box rows of (box width + 1) running counts
-  std::vector<uint8_t> column_any_;  // scratch of assign()
+  std::vector<uint8_t> column_any_;     // scratch of assign()
+  std::vector<uint64_t> column_words_;  // scratch of assign()
 };
 
 }  // namespace skeleton_fusion::core

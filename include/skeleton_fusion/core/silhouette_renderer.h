@@ -47,8 +47,10 @@ class Silhouette {
 
 class SilhouetteRenderer {
  public:
-  // circle_segments: the polygon standing for each circle (cylinder ends, head); its radius is
-  // enlarged so that the polygon has the circle's area.
+  // circle_segments: the most sides of the polygon standing for a circle (cylinder ends,
+  // head). Fewer (8 or 12) are used where the circle is small in the image, as long as the
+  // polygon stays within kMaxOutlineError pixels of it; its radius is enlarged so that the
+  // polygon has the circle's area.
   explicit SilhouetteRenderer(std::vector<BodyShape> shapes = bodyShapes(),
                               int circle_segments = 16);
 
@@ -59,13 +61,21 @@ class SilhouetteRenderer {
   BinaryMask renderMask(const Skeleton& skeleton, const PinholeCamera& camera) const;
 
   const std::vector<BodyShape>& shapes() const { return shapes_; }
-  static constexpr double kNearClip = 0.05;
+  static constexpr double kNearClip = 0.05;          // m
+  static constexpr double kMaxOutlineError = 0.25;   // pixels
 
  private:
+  struct CirclePolygon {
+    int segments;
+    double radius_scale;
+    double sagitta_per_radius;
+    std::vector<double> cos, sin;
+  };
+  // The coarsest polygon within kMaxOutlineError of a circle of this radius (pixels).
+  const CirclePolygon& circleFor(double radius_px) const;
+
   std::vector<BodyShape> shapes_;
-  int circle_segments_;
-  double polygon_radius_scale_;
-  std::vector<double> circle_cos_, circle_sin_;
+  std::vector<CirclePolygon> circles_;  // increasing segment counts
 };
 
 }  // namespace skeleton_fusion::core
