@@ -9,16 +9,18 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib tf2_ros std_msgs sensor_msgs geometry_msgs visualization_msgs
-  message_filters message_generation)
+  roscpp nodelet pluginlib tf2_ros tf2_msgs std_msgs sensor_msgs geometry_msgs
+  visualization_msgs message_filters rosbag message_generation)
 find_package(Eigen3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 add_message_files(FILES Skeleton.msg SkeletonArray.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES skeleton_fusion_core skeleton_fusion_ros
+  LIBRARIES skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs sensor_msgs geometry_msgs message_runtime
   DEPENDS EIGEN3)
 
@@ -41,16 +43,52 @@ target_include_directories(skeleton_fusion_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_include_directories(skeleton_fusion_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 
+# --- Simulator core: ROS-free (Eigen, yaml-cpp). The simulated rig of the demo and tests. ----
+add_library(skeleton_fusion_sim
+  src/sim/motion.cpp
+  src/sim/bvh_loader.cpp
+  src/sim/rig_config.cpp
+  src/sim/body_capsules.cpp
+  src/sim/depth_renderer.cpp
+  src/sim/nite_error_model.cpp
+  src/sim/rig_simulator.cpp
+  src/sim/kinematic_body.cpp
+  src/sim/stepping_gait.cpp
+  src/sim/procedural_motion.cpp
+  src/sim/motion_source.cpp)
+target_include_directories(skeleton_fusion_sim SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIRS})
+target_link_libraries(skeleton_fusion_sim skeleton_fusion_core ${YAML_CPP_LIBRARIES})
+
 # --- ROS layer: message conversions (the nodelets of later issues build on it). -------------
-add_library(skeleton_fusion_ros src/ros/conversions.cpp)
+add_library(skeleton_fusion_ros
+  src/ros/conversions.cpp
+  src/ros/simulation_messages.cpp
+  src/ros/skeleton_markers.cpp
+  src/ros/simulation_bag.cpp
+  src/ros/simulator_ros.cpp)
+target_compile_definitions(skeleton_fusion_ros PRIVATE
+  SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(skeleton_fusion_ros PUBLIC include)
 target_include_directories(skeleton_fusion_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(skeleton_fusion_ros skeleton_fusion_core ${catkin_LIBRARIES})
+target_link_libraries(skeleton_fusion_ros skeleton_fusion_core skeleton_fusion_sim
+  ${catkin_LIBRARIES})
+
+# --- Nodelets (ten lines each) and node wrappers ----------------------------------------------
+add_library(skeleton_fusion_nodelets src/nodelets/simulator_nodelet.cpp)
+target_link_libraries(skeleton_fusion_nodelets skeleton_fusion_ros)
+add_executable(simulator_node src/nodes/simulator_node.cpp)
+target_link_libraries(simulator_node skeleton_fusion_ros)
 add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- Executables -----------------------------------------------------------------------------
 add_executable(fusion_demo src/tools/fusion_demo.cpp)
-target_link_libraries(fusion_demo skeleton_fusion_core)
+target_link_libraries(fusion_demo skeleton_fusion_sim)
+target_compile_definitions(fusion_demo PRIVATE
+  SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_executable(simulate_rig src/tools/simulate_rig.cpp)
+target_link_libraries(simulate_rig skeleton_fusion_ros)
+target_compile_definitions(simulate_rig PRIVATE
+  SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -60,12 +98,14 @@ else()
   message(WARNING "Google Benchmark (libbenchmark-dev) not found: bench_fusion is not built")
 endif()
 
-install(TARGETS skeleton_fusion_core skeleton_fusion_ros fusion_demo
+install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_ros
+  skeleton_fusion_nodelets simulator_node simulate_rig fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- Tests -------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -78,7 +118,19 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_core gtest_main)
   endforeach()
+  # Simulator unit tests: no master. CMU files are read from ../shared when it is there.
+  foreach(sim_test test_bvh_loader test_procedural_motion test_rig_config test_depth_renderer
+      test_nite_error_model test_rig_simulator)
+    catkin_add_gtest(${sim_test} test/sim/${sim_test}.cpp)
+    target_link_libraries(${sim_test} skeleton_fusion_sim gtest_main)
+    target_compile_definitions(${sim_test} PRIVATE
+      SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
   # ROS layer unit test (message types, no master).
   catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)
   target_link_libraries(test_conversions skeleton_fusion_ros gtest_main)
+  catkin_add_gtest(test_simulation_bag test/ros/test_simulation_bag.cpp)
+  target_link_libraries(test_simulation_bag skeleton_fusion_ros gtest_main)
+  target_compile_definitions(test_simulation_bag PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -21,6 +21,9 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>message_filters</depend>
+  <depend>rosbag</depend>
+  <depend>tf2_msgs</depend>
+  <depend>yaml-cpp</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>libopenni2-dev</depend>
@@ -32,5 +35,6 @@
   <test_depend>gtest</test_depend>
 
   <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>
 </package>

@@ -84,6 +84,16 @@ double meanJointDistance(const Skeleton& a, const Skeleton& b) {
   return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
 }
 
+const std::vector<std::array<int, 2>>& skeletonBones() {
+  static const std::vector<std::array<int, 2>> bones = {
+      {kHead, kNeck},          {kNeck, kLeftShoulder},  {kNeck, kRightShoulder},
+      {kLeftShoulder, kLeftElbow}, {kLeftElbow, kLeftHand}, {kRightShoulder, kRightElbow},
+      {kRightElbow, kRightHand},   {kNeck, kTorso},        {kTorso, kLeftHip},
+      {kTorso, kRightHip},     {kLeftHip, kLeftKnee},   {kLeftKnee, kLeftFoot},
+      {kRightHip, kRightKnee}, {kRightKnee, kRightFoot}};
+  return bones;
+}
+
 std::vector<BodyShape> bodyShapes(const BodyRadii& radii) {
   auto cylinder = [](int a, int b, double radius) {
     return BodyShape{ShapeKind::kCylinder, {a, b, -1, -1}, radius, 0.0};

@@ -1,13 +1,12 @@
-// fusion_demo: the core's whole job on a built-in synthetic scene (no ROS, no data files).
-// A person walks a circle among K sensors that err like NiTE; every fusion method is run on
-// the same frames and compared with the truth, as the paper's Figure 4.
-//   fusion_demo [--duration S] [--seed N] [--sensors K] [--rate HZ]
-//               [--mu X] [--sigma X] [--sigma-scale X] [--noise-floor M] [--gate G]
-//               [--sensor-jitter M] [--kalman-predicted 0|1]
+// fusion_demo: the package's whole job on the simulated rig, without ROS: a built-in motion (or
+// a BVH file) watched by the sensors of a rig file that err like NiTE, fused by every method
+// on the same frames, and compared with the truth as in the paper's Figure 4.
+//   fusion_demo [--rig FILE] [--motion builtin:NAME|FILE.bvh] [--seed N] [--duration S]
+//               [--errors FILE] [--mu X] [--sigma X] [--sigma-scale X] [--noise-floor M]
+//               [--sensor-jitter M] [--gate G] [--kalman-predicted 0|1]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -15,44 +14,56 @@
 
 #include "skeleton_fusion/core/fusion_engine.h"
 #include "skeleton_fusion/core/joint_error_stats.h"
-#include "skeleton_fusion/core/synthetic_scene.h"
+#include "skeleton_fusion/sim/motion_source.h"
+#include "skeleton_fusion/sim/rig_simulator.h"
 
-namespace sf = skeleton_fusion::core;
+namespace core = skeleton_fusion::core;
+namespace sim = skeleton_fusion::sim;
 
 namespace {
 
 struct Options {
-  double duration = 20.0;
+  std::string rig = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
+  std::string errors = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
+  std::string motion = "builtin:demo";
+  double duration = 0.0;
   unsigned seed = 1;
-  int sensors = 3;
-  double rate = 30.0;
-  sf::FusionParams fusion;
+  core::FusionParams fusion;
 };
 
-bool parseNumber(const char* text, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(text, &end);
-  return end != text && *end == '\0';
+void usage() {
+  std::cerr << "usage: fusion_demo [--rig FILE] [--motion builtin:NAME|FILE.bvh] [--seed N=1]\n"
+               "         [--duration S] [--errors FILE] [--mu 0.1] [--sigma 0.1] [--sigma-scale 1]\n"
+               "         [--noise-floor 0.02] [--sensor-jitter 0.02] [--gate 2] [--kalman-predicted 0]\n";
 }
 
 bool parseOptions(int argc, char** argv, Options* options) {
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") return false;
-    double value = 0.0;
-    if (i + 1 >= argc || !parseNumber(argv[i + 1], &value)) {
-      std::cerr << "fusion_demo: " << flag << " needs a number\n";
+    if (flag == "--help" || flag == "-h" || i + 1 >= argc) return false;
+    const std::string text = argv[++i];
+    if (flag == "--rig") {
+      options->rig = text;
+      continue;
+    }
+    if (flag == "--errors") {
+      options->errors = text;
+      continue;
+    }
+    if (flag == "--motion") {
+      options->motion = text;
+      continue;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0') {
+      std::cerr << "fusion_demo: " << flag << " needs a number, not '" << text << "'\n";
       return false;
     }
-    ++i;
-    if (flag == "--duration" && value > 0.0) {
+    if (flag == "--duration" && value >= 0.0) {
       options->duration = value;
     } else if (flag == "--seed" && value >= 0.0) {
       options->seed = static_cast<unsigned>(value);
-    } else if (flag == "--sensors" && value >= 1.0 && value <= 16.0) {
-      options->sensors = static_cast<int>(value);
-    } else if (flag == "--rate" && value > 0.0) {
-      options->rate = value;
     } else if (flag == "--mu") {
       options->fusion.observation.mu = value;
     } else if (flag == "--sigma") {
@@ -66,20 +77,20 @@ bool parseOptions(int argc, char** argv, Options* options) {
     } else if (flag == "--gate") {
       options->fusion.kalman.gate = value;
     } else if (flag == "--kalman-predicted") {
-      options->fusion.kalman_source = value != 0.0 ? sf::KalmanHypothesisSource::kPredicted
-                                                   : sf::KalmanHypothesisSource::kUpdated;
+      options->fusion.kalman_source = value != 0.0 ? core::KalmanHypothesisSource::kPredicted
+                                                   : core::KalmanHypothesisSource::kUpdated;
     } else {
-      std::cerr << "fusion_demo: unknown option or out-of-range value: " << flag << " "
-                << argv[i] << "\n";
+      std::cerr << "fusion_demo: unknown option or out-of-range value: " << flag << " " << text
+                << "\n";
       return false;
     }
   }
   return true;
 }
 
-void printRow(const std::string& name, const sf::JointErrorStats& stats, double microseconds) {
+void printRow(const std::string& name, const core::JointErrorStats& stats, double microseconds) {
   std::printf("%-16s", name.c_str());
-  for (double threshold : sf::kErrorThresholds) {
+  for (double threshold : core::kErrorThresholds) {
     std::printf(" %7.1f%%", 100.0 * stats.fractionWithin(threshold));
   }
   std::printf(" %9.1f", 1000.0 * stats.meanError());
@@ -92,75 +103,104 @@ void printRow(const std::string& name, const sf::JointErrorStats& stats, double 
 int main(int argc, char** argv) {
   Options options;
   if (!parseOptions(argc, argv, &options)) {
-    std::cerr << "usage: fusion_demo [--duration S=20] [--seed N=1] [--sensors K=3] [--rate HZ=30]\n"
-                 "         [--mu 0.1] [--sigma 0.1] [--sigma-scale 1] [--noise-floor 0.02]\n"
-                 "         [--sensor-jitter 0.02] [--gate 2] [--kalman-predicted 0]\n";
+    usage();
     return 2;
   }
-  sf::SyntheticSceneParams scene_params;
-  scene_params.sensor_count = options.sensors;
-  scene_params.seed = options.seed;
-  scene_params.rate = options.rate;
-  sf::SyntheticScene scene(scene_params);
-
-  const std::vector<std::string>& methods = sf::fusionMethodNames();
-  std::vector<sf::FusionEngine> engines;
   const std::string params_error = options.fusion.validationError();
   if (!params_error.empty()) {
     std::cerr << "fusion_demo: " << params_error << "\n";
     return 2;
   }
-  for (const std::string& method : methods) {
-    sf::FusionParams params = options.fusion;
-    params.method = sf::parseFusionMethod(method);
-    engines.emplace_back(params);
-  }
-  std::vector<sf::JointErrorStats> sensor_stats(options.sensors), method_stats(methods.size());
-  sf::JointErrorStats best_sensor_stats;
-  std::vector<double> method_seconds(methods.size(), 0.0);
+  try {
+    const sim::RigConfig rig = sim::loadRigConfig(options.rig);
+    sim::MotionSourceOptions motion_options;
+    motion_options.duration = options.duration;
+    motion_options.seed = options.seed;
+    const sim::Motion motion = sim::loadMotionSource(options.motion, motion_options);
+    sim::SimulatorOptions simulator_options;
+    simulator_options.seed = options.seed;
+    sim::RigSimulator simulator(rig, sim::loadNiteErrorParams(options.errors), motion,
+                                simulator_options);
+    const int sensor_count = static_cast<int>(rig.sensors.size());
 
-  const int frame_count = static_cast<int>(options.duration * options.rate);
-  for (int f = 0; f < frame_count; ++f) {
-    const sf::SyntheticFrame frame = scene.nextFrame();
-    double best_error = std::numeric_limits<double>::infinity();
-    int best = 0;
-    for (int k = 0; k < options.sensors; ++k) {
-      sensor_stats[k].add(frame.inputs[k].skeleton, frame.truth);
-      const double error = sf::meanJointDistance(frame.inputs[k].skeleton, frame.truth);
-      if (error < best_error) {
-        best_error = error;
-        best = k;
-      }
+    const std::vector<std::string>& methods = core::fusionMethodNames();
+    std::vector<core::FusionEngine> engines;
+    for (const std::string& method : methods) {
+      core::FusionParams params = options.fusion;
+      params.method = core::parseFusionMethod(method);
+      engines.emplace_back(params);
     }
-    best_sensor_stats.add(frame.inputs[best].skeleton, frame.truth);
-    for (size_t m = 0; m < engines.size(); ++m) {
-      const auto start = std::chrono::steady_clock::now();
-      const sf::FusionOutput output = engines[m].process(frame.stamp, frame.inputs);
-      method_seconds[m] +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (output.valid) {
-        method_stats[m].add(output.skeleton, frame.truth);
+    std::vector<core::JointErrorStats> sensor_stats(sensor_count), method_stats(methods.size());
+    core::JointErrorStats best_sensor_stats;
+    std::vector<double> method_seconds(methods.size(), 0.0);
+
+    // One capture per sensor makes a frame (the sensors run at one rate, phases within a period).
+    std::vector<core::SensorInput> inputs;
+    std::vector<sim::SensorCapture> group;
+    sim::SensorCapture capture;
+    long frames = 0;
+    while (simulator.next(&capture)) {
+      group.push_back(capture);
+      if (static_cast<int>(group.size()) < sensor_count) continue;
+      inputs.clear();
+      double stamp = 0.0, time = 0.0;
+      double best_error = std::numeric_limits<double>::infinity();
+      int best = -1;
+      for (const sim::SensorCapture& member : group) {
+        inputs.push_back(sim::toSensorInput(member, rig.sensors[member.sensor]));
+        stamp += member.stamp / group.size();
+        time += member.capture_time / group.size();
+        const core::Skeleton truth = simulator.truthAt(member.capture_time);
+        if (!inputs.back().has_skeleton) {
+          sensor_stats[member.sensor].addMissing(truth);
+          continue;
+        }
+        sensor_stats[member.sensor].add(inputs.back().skeleton, truth);
+        const double error = core::meanJointDistance(inputs.back().skeleton, truth);
+        if (error < best_error) {
+          best_error = error;
+          best = static_cast<int>(inputs.size()) - 1;
+        }
+      }
+      const core::Skeleton truth = simulator.truthAt(time);
+      if (best >= 0) {
+        best_sensor_stats.add(inputs[best].skeleton, truth);
       } else {
-        method_stats[m].addMissing(frame.truth);
+        best_sensor_stats.addMissing(truth);
       }
+      for (size_t m = 0; m < engines.size(); ++m) {
+        const auto start = std::chrono::steady_clock::now();
+        const core::FusionOutput output = engines[m].process(stamp, inputs);
+        method_seconds[m] +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (output.valid) {
+          method_stats[m].add(output.skeleton, truth);
+        } else {
+          method_stats[m].addMissing(truth);
+        }
+      }
+      group.clear();
+      ++frames;
     }
-  }
 
-  std::printf("skeleton_fusion demo: synthetic walk, %d sensors, %d frames at %.0f Hz, seed %u\n",
-              options.sensors, frame_count, options.rate, options.seed);
-  std::printf("(the built-in stand-in scene; the rig simulator replaces it)\n\n");
-  std::printf("%-16s %8s %8s %8s %8s %9s %10s\n", "estimate", "<=50mm", "<=100mm", "<=150mm",
-              "<=200mm", "MPJPE mm", "us/frame");
-  for (int k = 0; k < options.sensors; ++k) {
-    printRow("Sensor " + std::to_string(k + 1), sensor_stats[k], -1.0);
+    std::printf("skeleton_fusion demo: '%s' (%.1f s) seen by %d simulated sensors (%s), %ld "
+                "frames, seed %u\n\n", motion.name.c_str(), motion.duration(), sensor_count,
+                options.rig.c_str(), frames, options.seed);
+    std::printf("%-16s %8s %8s %8s %8s %9s %10s\n", "estimate", "<=50mm", "<=100mm", "<=150mm",
+                "<=200mm", "MPJPE mm", "us/frame");
+    for (int k = 0; k < sensor_count; ++k) printRow(rig.sensors[k].name, sensor_stats[k], -1.0);
+    printRow("Sensor Best", best_sensor_stats, -1.0);
+    for (size_t m = 0; m < methods.size(); ++m) {
+      printRow(methods[m], method_stats[m], 1e6 * method_seconds[m] / std::max(1L, frames));
+    }
+    const core::FusionStats& stats =
+        engines[static_cast<int>(core::FusionMethod::kFullMirror)].stats();
+    std::printf("\nfull_mirror: winning hypotheses sensor %ld, mirrored %ld, kalman %ld; gate "
+                "accepted %ld, rejected %ld\n", stats.wins[0], stats.wins[1], stats.wins[2],
+                stats.gate.accepted, stats.gate.rejected);
+  } catch (const std::exception& error) {
+    std::cerr << "fusion_demo: " << error.what() << "\n";
+    return 1;
   }
-  printRow("Sensor Best", best_sensor_stats, -1.0);
-  for (size_t m = 0; m < methods.size(); ++m) {
-    printRow(methods[m], method_stats[m], 1e6 * method_seconds[m] / frame_count);
-  }
-  const sf::FusionStats& full_stats = engines[static_cast<int>(sf::FusionMethod::kFull)].stats();
-  std::printf("\nfull: winning hypotheses sensor %ld, kalman %ld; gate accepted %ld, rejected %ld\n",
-              full_stats.wins[0], full_stats.wins[2], full_stats.gate.accepted,
-              full_stats.gate.rejected);
   return 0;
 }

@@ -61,6 +61,9 @@ Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference);
 // Mean Euclidean distance between the joints valid in both skeletons (NaN when none is).
 double meanJointDistance(const Skeleton& a, const Skeleton& b);
 
+// The bones drawn between joints (for display): 14 pairs, head to feet.
+const std::vector<std::array<int, 2>>& skeletonBones();
+
 enum class ShapeKind { kCylinder, kSphere, kBox };
 
 // One solid of the body model.

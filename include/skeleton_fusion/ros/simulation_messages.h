@@ -1,0 +1,31 @@
+// The simulator's captures as the messages a real driver publishes (one place for all of
+// them, shared by simulate_rig and the live simulator nodelet).
+#pragma once
+
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/time.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/sim/rig_config.h"
+#include "skeleton_fusion/sim/rig_simulator.h"
+
+namespace skeleton_fusion {
+
+// The base of the simulated clock: capture time t is stamped kSimulationEpoch + t, so that the
+// same seed gives the same bag.
+ros::Time simulationTime(double t);
+
+SkeletonArray skeletonsMessage(const sim::SensorCapture& capture, const sim::SensorConfig& sensor);
+sensor_msgs::Image userMaskMessage(const sim::SensorCapture& capture, const sim::SensorConfig& sensor);
+sensor_msgs::Image depthMessage(const sim::SensorCapture& capture, const sim::SensorConfig& sensor);
+sensor_msgs::CameraInfo cameraInfoMessage(const sim::SensorCapture& capture,
+                                          const sim::SensorConfig& sensor);
+// world -> <sensor>_depth_optical_frame for every sensor of the rig.
+std::vector<geometry_msgs::TransformStamped> sensorTransforms(const sim::RigConfig& rig,
+                                                              const ros::Time& stamp);
+// Ground truth at true time t, as a MoCap system would give it (frame: the rig's world frame).
+SkeletonArray mocapMessage(const core::Skeleton& truth, double t, const std::string& world_frame);
+
+}  // namespace skeleton_fusion

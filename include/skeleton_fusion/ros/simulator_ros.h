@@ -1,0 +1,64 @@
+// The simulated rig, live: publishes what a rig of real driver nodelets would, at the sensors'
+// rates, in ROS time. Parameters (private namespace), each with its default:
+//   ~rig          (string) rig file                      config/rig_3_xtion.yaml
+//   ~errors       (string) NiTE error model file         config/nite_error_model.yaml
+//   ~motion       (string) FILE.bvh or builtin:NAME      builtin:demo
+//   ~seed         (int)    random seed                   1
+//   ~depth        (bool)   publish <sensor>/depth/image_raw  false
+//   ~mocap_rate   (double) Hz of /mocap/skeletons        120
+//   ~loop         (bool)   start again when the motion ends  true
+// Publishes <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info (and depth), the
+// sensors' static TF, /mocap/skeletons, and for rviz /mocap/markers and ~sensor_markers. Nothing blocks the constructor: the rig and motion
+// are loaded from a one-shot timer, and a bad file is reported and leaves the node idle.
+#pragma once
+
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "skeleton_fusion/sim/rig_simulator.h"
+
+namespace skeleton_fusion {
+
+class SimulatorRos {
+ public:
+  SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  struct SensorPublishers {
+    ros::Publisher skeletons, user_mask, camera_info, depth;
+  };
+
+  void start(const ros::SteadyTimerEvent&);
+  void restart();
+  void tick(const ros::SteadyTimerEvent&);
+
+  ros::NodeHandle nh_, pnh_;
+  std::string rig_file_, errors_file_, motion_spec_;
+  int seed_ = 1;
+  bool depth_ = false;
+  bool loop_ = true;
+  double mocap_rate_ = 120.0;
+
+  sim::RigConfig rig_;
+  sim::NiteErrorParams errors_;
+  sim::Motion motion_;
+  std::unique_ptr<sim::RigSimulator> simulator_;
+  std::vector<SensorPublishers> publishers_;
+  ros::Publisher mocap_publisher_;
+  ros::Publisher truth_markers_publisher_;   // /mocap/markers, while someone listens
+  ros::Publisher sensor_markers_publisher_;  // ~sensor_markers, while someone listens
+  tf2_ros::StaticTransformBroadcaster static_broadcaster_;
+  ros::SteadyTimer start_timer_, tick_timer_;
+  ros::Time origin_;            // ROS time of the motion's t = 0
+  ros::WallTime wall_origin_;   // the same instant on the wall clock
+  bool has_pending_ = false;
+  sim::SensorCapture pending_;
+  long mocap_index_ = 0;
+  int laps_ = 0;
+};
+
+}  // namespace skeleton_fusion

@@ -1,0 +1,46 @@
+// The simulated (or real) rig: the depth sensors, where they stand and what they see.
+// Loaded from YAML (config/rig_*_xtion.yaml); every key is checked and a bad one is named.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skeleton_fusion/core/pinhole_camera.h"
+
+namespace skeleton_fusion::sim {
+
+struct SensorConfig {
+  std::string name;                    // e.g. xtion1: topics <name>/..., frame <name>_depth_optical_frame
+  Eigen::Vector3d position;            // m, in the world frame
+  Eigen::Vector3d look_at;             // m, a world point on the optical axis
+  core::CameraIntrinsics intrinsics;   // at the published resolution
+  double min_range = 0.8;              // m, depth the sensor measures
+  double max_range = 3.5;              // m
+  double rate = 30.0;                  // Hz
+
+  // The sensor as a pinhole camera (world -> optical frame), image "up" towards world +z.
+  core::PinholeCamera camera() const;
+  std::string opticalFrame() const { return name + "_depth_optical_frame"; }
+};
+
+struct RigConfig {
+  std::string world_frame = "world";
+  std::vector<SensorConfig> sensors;
+};
+
+// An error in a rig file: names the file and the offending key.
+class RigConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads a rig file. Each sensor needs name, position, look_at and intrinsics (fx, fy, cx, cy,
+// width, height, at the native resolution); `resolution: [w, h]` rescales them to the
+// published resolution; range and rate are optional. Throws RigConfigError naming the file,
+// the sensor and the key for a missing key, a wrong type, or an impossible value.
+RigConfig loadRigConfig(const std::string& path);
+// The same from YAML text; `source` names it in errors.
+RigConfig parseRigConfig(const std::string& yaml_text, const std::string& source);
+
+}  // namespace skeleton_fusion::sim

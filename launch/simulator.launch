@@ -1,0 +1,33 @@
+<launch>
+  <!-- The simulated multi-Xtion rig, live: per-sensor skeletons, user masks, camera_info, the
+       sensors' static TF and /mocap/skeletons, as a real rig of driver nodelets would give. -->
+  <arg name="rig" default="$(find skeleton_fusion)/config/rig_3_xtion.yaml"
+       doc="rig file: the sensors, their poses and intrinsics"/>
+  <arg name="errors" default="$(find skeleton_fusion)/config/nite_error_model.yaml"
+       doc="NiTE error model of the simulated sensors"/>
+  <arg name="motion" default="builtin:demo"
+       doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo) or a BVH file"/>
+  <arg name="seed" default="1" doc="random seed of the sensors' errors"/>
+  <arg name="depth" default="false" doc="also publish each sensor's depth/image_raw"/>
+  <arg name="loop" default="true" doc="start the motion again when it ends"/>
+  <arg name="manager" default="" doc="nodelet manager to load into; empty: a manager of its own"/>
+  <arg name="rviz" default="false" doc="open rviz on the simulation"/>
+
+  <arg name="own_manager" value="$(eval manager == '')"/>
+  <arg name="manager_name" value="$(eval 'skeleton_fusion_manager' if manager == '' else manager)"/>
+  <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="skeleton_fusion_manager"
+        args="manager" output="screen"/>
+
+  <node pkg="nodelet" type="nodelet" name="simulator" output="screen"
+        args="load skeleton_fusion/SimulatorNodelet $(arg manager_name)">
+    <param name="rig" value="$(arg rig)"/>
+    <param name="errors" value="$(arg errors)"/>
+    <param name="motion" value="$(arg motion)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="depth" value="$(arg depth)"/>
+    <param name="loop" value="$(arg loop)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find skeleton_fusion)/rviz/simulator.rviz"/>
+</launch>

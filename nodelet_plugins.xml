@@ -1,0 +1,7 @@
+<library path="lib/libskeleton_fusion_nodelets">
+  <class name="skeleton_fusion/SimulatorNodelet" type="skeleton_fusion::SimulatorNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>The simulated multi-Xtion rig, live: per-sensor skeletons, user masks,
+      camera_info, static TF and MoCap ground truth.</description>
+  </class>
+</library>

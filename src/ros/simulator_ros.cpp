@@ -1,0 +1,138 @@
+#include "skeleton_fusion/ros/simulator_ros.h"
+
+#include "skeleton_fusion/ros/simulation_messages.h"
+#include "skeleton_fusion/ros/skeleton_markers.h"
+#include "skeleton_fusion/sim/motion_source.h"
+
+namespace skeleton_fusion {
+
+namespace {
+// Stamps are the simulation's, moved from its epoch to this node's origin.
+ros::Time rebased(const ros::Time& origin, double t) { return origin + ros::Duration(t); }
+
+template <typename Message>
+void restamp(Message* message, const ros::Time& origin, double t) {
+  message->header.stamp = rebased(origin, t);
+}
+}  // namespace
+
+SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  pnh_.param<std::string>("rig", rig_file_, SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml");
+  pnh_.param<std::string>("errors", errors_file_,
+                          SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml");
+  pnh_.param<std::string>("motion", motion_spec_, "builtin:demo");
+  pnh_.param("seed", seed_, 1);
+  pnh_.param("depth", depth_, false);
+  pnh_.param("loop", loop_, true);
+  pnh_.param("mocap_rate", mocap_rate_, 120.0);
+  if (!(mocap_rate_ > 0.0)) {
+    ROS_ERROR("simulator: ~mocap_rate %.3f Hz must be positive; using 120", mocap_rate_);
+    mocap_rate_ = 120.0;
+  }
+  start_timer_ = nh_.createSteadyTimer(ros::WallDuration(0.01), &SimulatorRos::start, this,
+                                       /*oneshot=*/true);
+}
+
+void SimulatorRos::start(const ros::SteadyTimerEvent&) {
+  try {
+    rig_ = sim::loadRigConfig(rig_file_);
+    errors_ = sim::loadNiteErrorParams(errors_file_);
+    sim::MotionSourceOptions options;
+    options.seed = static_cast<unsigned>(seed_);
+    motion_ = sim::loadMotionSource(motion_spec_, options);
+  } catch (const std::exception& error) {
+    ROS_ERROR("simulator: %s; not simulating", error.what());
+    return;
+  }
+  for (const sim::SensorConfig& sensor : rig_.sensors) {
+    SensorPublishers publishers;
+    publishers.skeletons = nh_.advertise<SkeletonArray>(sensor.name + "/skeletons", 10);
+    publishers.user_mask = nh_.advertise<sensor_msgs::Image>(sensor.name + "/user_mask", 10);
+    publishers.camera_info = nh_.advertise<sensor_msgs::CameraInfo>(sensor.name + "/camera_info", 10);
+    if (depth_) {
+      publishers.depth = nh_.advertise<sensor_msgs::Image>(sensor.name + "/depth/image_raw", 10);
+    }
+    publishers_.push_back(publishers);
+  }
+  mocap_publisher_ = nh_.advertise<SkeletonArray>("/mocap/skeletons", 10);
+  truth_markers_publisher_ = nh_.advertise<visualization_msgs::MarkerArray>("/mocap/markers", 2);
+  sensor_markers_publisher_ =
+      pnh_.advertise<visualization_msgs::MarkerArray>("sensor_markers", 2 * rig_.sensors.size());
+  static_broadcaster_.sendTransform(sensorTransforms(rig_, ros::Time::now()));
+  ROS_INFO("simulator: %zu sensors from %s watching '%s' (%.1f s), seed %d", rig_.sensors.size(),
+           rig_file_.c_str(), motion_.name.c_str(), motion_.duration(), seed_);
+  restart();
+  tick_timer_ = nh_.createSteadyTimer(ros::WallDuration(0.002), &SimulatorRos::tick, this);
+}
+
+void SimulatorRos::restart() {
+  sim::SimulatorOptions options;
+  options.seed = static_cast<unsigned>(seed_ + laps_);
+  options.depth_images = depth_;
+  simulator_ = std::make_unique<sim::RigSimulator>(rig_, errors_, motion_, options);
+  origin_ = ros::Time::now();
+  wall_origin_ = ros::WallTime::now();
+  has_pending_ = false;
+  mocap_index_ = 0;
+}
+
+void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
+  if (!simulator_) return;
+  const double elapsed = (ros::WallTime::now() - wall_origin_).toSec();
+  for (double t = mocap_index_ / mocap_rate_; t <= elapsed && t <= motion_.duration();
+       t = ++mocap_index_ / mocap_rate_) {
+    SkeletonArray mocap = mocapMessage(simulator_->truthAt(t), t, rig_.world_frame);
+    restamp(&mocap, origin_, t);
+    mocap_publisher_.publish(mocap);
+    if (truth_markers_publisher_.getNumSubscribers() > 0 && mocap_index_ % 4 == 0) {
+      visualization_msgs::MarkerArray markers;
+      appendSkeletonMarkers(simulator_->truthAt(t), mocap.header, "mocap", 0,
+                            colour(1.0f, 1.0f, 1.0f), 0.2, &markers);
+      truth_markers_publisher_.publish(markers);
+    }
+  }
+  while (true) {
+    if (!has_pending_) {
+      if (!simulator_->next(&pending_)) {
+        if (!loop_) {
+          simulator_.reset();
+          ROS_INFO("simulator: motion '%s' ended", motion_.name.c_str());
+          return;
+        }
+        ++laps_;
+        restart();
+        return;
+      }
+      has_pending_ = true;
+    }
+    if (pending_.capture_time > elapsed) return;
+    const sim::SensorConfig& sensor = rig_.sensors[pending_.sensor];
+    const SensorPublishers& publishers = publishers_[pending_.sensor];
+    SkeletonArray skeletons = skeletonsMessage(pending_, sensor);
+    sensor_msgs::Image mask = userMaskMessage(pending_, sensor);
+    sensor_msgs::CameraInfo info = cameraInfoMessage(pending_, sensor);
+    restamp(&skeletons, origin_, pending_.stamp);
+    restamp(&mask, origin_, pending_.stamp);
+    restamp(&info, origin_, pending_.stamp);
+    publishers.skeletons.publish(skeletons);
+    publishers.user_mask.publish(mask);
+    publishers.camera_info.publish(info);
+    if (sensor_markers_publisher_.getNumSubscribers() > 0 && pending_.nite.tracked) {
+      // Each sensor's raw skeleton in its own colour, in its own optical frame.
+      static const std_msgs::ColorRGBA palette[] = {colour(0.2f, 0.6f, 1.0f), colour(1.0f, 0.8f, 0.1f),
+                                                    colour(0.2f, 0.9f, 0.3f), colour(0.9f, 0.3f, 0.9f)};
+      visualization_msgs::MarkerArray markers;
+      appendSkeletonMarkers(pending_.nite.skeleton, skeletons.header, sensor.name, 0,
+                            palette[pending_.sensor % 4], 0.2, &markers);
+      sensor_markers_publisher_.publish(markers);
+    }
+    if (depth_) {
+      sensor_msgs::Image depth = depthMessage(pending_, sensor);
+      restamp(&depth, origin_, pending_.stamp);
+      publishers.depth.publish(depth);
+    }
+    has_pending_ = false;
+  }
+}
+
+}  // namespace skeleton_fusion

@@ -1,0 +1,42 @@
+#include "skeleton_fusion/sim/motion_source.h"
+
+#include <stdexcept>
+
+#include "skeleton_fusion/sim/bvh_loader.h"
+#include "skeleton_fusion/sim/procedural_motion.h"
+
+namespace skeleton_fusion::sim {
+
+namespace {
+const std::string kBuiltinPrefix = "builtin:";
+
+Motion cut(Motion motion, double duration) {
+  if (duration <= 0.0 || duration >= motion.duration()) return motion;
+  const size_t frames = static_cast<size_t>(duration / motion.frame_period + 1e-9) + 1;
+  motion.frames.resize(std::max<size_t>(2, frames));
+  return motion;
+}
+}  // namespace
+
+Motion loadMotionSource(const std::string& spec, const MotionSourceOptions& options) {
+  if (!(options.rate > 0.0)) {
+    throw std::invalid_argument("motion rate " + std::to_string(options.rate) + " Hz must be positive");
+  }
+  if (spec.rfind(kBuiltinPrefix, 0) == 0) {
+    // A shorter time than the motion's own is its beginning; a longer one, the motion made so
+    // long (more laps, more squats).
+    const std::string name = spec.substr(kBuiltinPrefix.size());
+    ProceduralOptions procedural;
+    procedural.rate = options.rate;
+    procedural.seed = options.seed;
+    Motion motion = makeProceduralMotion(name, procedural);
+    if (options.duration <= motion.duration()) return cut(std::move(motion), options.duration);
+    procedural.duration = options.duration;
+    return makeProceduralMotion(name, procedural);
+  }
+  Motion motion = loadBvh(spec);
+  if (options.centre) motion = centredOnOrigin(motion);
+  return cut(resampled(motion, options.rate), options.duration);
+}
+
+}  // namespace skeleton_fusion::sim

@@ -1,0 +1,140 @@
+#include "skeleton_fusion/sim/rig_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace skeleton_fusion::sim {
+
+namespace {
+
+class RigReader {
+ public:
+  explicit RigReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw RigConfigError(source_ + ": " + where + ": " + what);
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& where) const {
+    if (!map.IsMap() || !map[key]) fail(where, "missing key '" + key + "'");
+    return map[key];
+  }
+
+  double number(const YAML::Node& node, const std::string& where) const {
+    try {
+      const double value = node.as<double>();
+      if (!std::isfinite(value)) fail(where, "is not a finite number");
+      return value;
+    } catch (const YAML::Exception&) {
+      fail(where, "is not a number (line " + std::to_string(node.Mark().line + 1) + ")");
+    }
+  }
+
+  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& where) const {
+    if (!node.IsSequence() || node.size() != 3) fail(where, "must be a list of 3 numbers [x, y, z]");
+    return {number(node[0], where + "[0]"), number(node[1], where + "[1]"),
+            number(node[2], where + "[2]")};
+  }
+
+  SensorConfig sensor(const YAML::Node& node, int index) const {
+    SensorConfig sensor;
+    std::string where = "sensors[" + std::to_string(index) + "]";
+    if (!node.IsMap()) fail(where, "must be a map of keys");
+    sensor.name = require(node, "name", where).as<std::string>();
+    if (sensor.name.empty() || sensor.name.find_first_of("/ ") != std::string::npos) {
+      fail(where + ".name", "'" + sensor.name + "' must be a non-empty name without '/' or spaces");
+    }
+    where = "sensor " + sensor.name;
+    sensor.position = vector3(require(node, "position", where), where + ".position");
+    sensor.look_at = vector3(require(node, "look_at", where), where + ".look_at");
+    if ((sensor.look_at - sensor.position).norm() < 1e-6) {
+      fail(where + ".look_at", "is the sensor's own position");
+    }
+    const YAML::Node intrinsics = require(node, "intrinsics", where);
+    const std::string at = where + ".intrinsics";
+    core::CameraIntrinsics native;
+    native.fx = number(require(intrinsics, "fx", at), at + ".fx");
+    native.fy = number(require(intrinsics, "fy", at), at + ".fy");
+    native.cx = number(require(intrinsics, "cx", at), at + ".cx");
+    native.cy = number(require(intrinsics, "cy", at), at + ".cy");
+    native.width = static_cast<int>(number(require(intrinsics, "width", at), at + ".width"));
+    native.height = static_cast<int>(number(require(intrinsics, "height", at), at + ".height"));
+    const std::string native_error = native.validationError();
+    if (!native_error.empty()) fail(at, native_error);
+    sensor.intrinsics = native;
+    if (node["resolution"]) {
+      const YAML::Node resolution = node["resolution"];
+      if (!resolution.IsSequence() || resolution.size() != 2) {
+        fail(where + ".resolution", "must be [width, height]");
+      }
+      const int width = static_cast<int>(number(resolution[0], where + ".resolution[0]"));
+      const int height = static_cast<int>(number(resolution[1], where + ".resolution[1]"));
+      if (width <= 0 || height <= 0 || width > native.width || height > native.height) {
+        fail(where + ".resolution", std::to_string(width) + "x" + std::to_string(height) +
+                                        " must be positive and at most the native " +
+                                        std::to_string(native.width) + "x" +
+                                        std::to_string(native.height));
+      }
+      sensor.intrinsics = native.scaledTo(width, height);
+    }
+    if (node["range"]) {
+      const YAML::Node range = node["range"];
+      if (!range.IsSequence() || range.size() != 2) fail(where + ".range", "must be [min, max] in m");
+      sensor.min_range = number(range[0], where + ".range[0]");
+      sensor.max_range = number(range[1], where + ".range[1]");
+      if (!(sensor.min_range > 0.0 && sensor.max_range > sensor.min_range)) {
+        fail(where + ".range", "must satisfy 0 < min < max");
+      }
+    }
+    if (node["rate"]) {
+      sensor.rate = number(node["rate"], where + ".rate");
+      if (!(sensor.rate > 0.0 && sensor.rate <= 1000.0)) fail(where + ".rate", "must be in (0, 1000] Hz");
+    }
+    return sensor;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+core::PinholeCamera SensorConfig::camera() const {
+  return core::PinholeCamera::lookingAt(intrinsics, position, look_at);
+}
+
+RigConfig parseRigConfig(const std::string& yaml_text, const std::string& source) {
+  const RigReader reader(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw RigConfigError(source + ": not valid YAML: " + error.what());
+  }
+  RigConfig rig;
+  if (root["world_frame"]) rig.world_frame = root["world_frame"].as<std::string>();
+  const YAML::Node sensors = reader.require(root, "sensors", "rig");
+  if (!sensors.IsSequence() || sensors.size() == 0) reader.fail("sensors", "must be a non-empty list");
+  std::set<std::string> names;
+  for (size_t i = 0; i < sensors.size(); ++i) {
+    rig.sensors.push_back(reader.sensor(sensors[i], static_cast<int>(i)));
+    if (!names.insert(rig.sensors.back().name).second) {
+      reader.fail("sensor " + rig.sensors.back().name, "the name is used twice");
+    }
+  }
+  return rig;
+}
+
+RigConfig loadRigConfig(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw RigConfigError(path + ": cannot be read");
+  std::stringstream text;
+  text << file.rdbuf();
+  return parseRigConfig(text.str(), path);
+}
+
+}  // namespace skeleton_fusion::sim

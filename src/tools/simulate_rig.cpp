@@ -1,0 +1,152 @@
+// simulate_rig: writes the bag a real multi-Xtion rig would record, as fast as it can.
+//   rosrun skeleton_fusion simulate_rig --rig FILE --motion FILE.bvh|builtin:NAME --seed N
+//        [--duration S] [--errors FILE] [--depth] [--mocap-rate HZ] [--no-compression]
+//        --output OUT.bag
+// Topics: <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info (one stamp per capture),
+// <sensor>/depth/image_raw with --depth, /mocap/skeletons (ground truth), /tf_static.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "skeleton_fusion/ros/simulation_bag.h"
+
+namespace {
+
+struct Options {
+  std::string rig = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
+  std::string errors = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
+  std::string motion = "builtin:demo";
+  std::string output;
+  unsigned seed = 1;
+  double duration = 0.0;
+  double mocap_rate = 120.0;
+  bool depth = false;
+  bool compress = true;
+};
+
+void usage() {
+  std::cerr
+      << "usage: simulate_rig --output OUT.bag [--rig FILE] [--motion FILE.bvh|builtin:NAME]\n"
+         "                    [--seed N] [--duration S] [--errors FILE] [--depth] [--mocap-rate HZ]\n"
+         "                    [--no-compression]\n"
+         "  --rig         rig file (default config/rig_3_xtion.yaml)\n"
+         "  --motion      a BVH file, or builtin:NAME (default builtin:demo)\n"
+         "  --seed        random seed of the sensors' errors (default 1)\n"
+         "  --duration    seconds to simulate (default: the whole motion)\n"
+         "  --errors      NiTE error model (default config/nite_error_model.yaml)\n"
+         "  --depth       also write <sensor>/depth/image_raw (32FC1, metres)\n"
+         "  --mocap-rate  rate of /mocap/skeletons in Hz (default 120)\n"
+         "  --no-compression  write uncompressed chunks (default: LZ4)\n";
+}
+
+bool parse(int argc, char** argv, Options* options) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--depth") {
+      options->depth = true;
+      continue;
+    }
+    if (flag == "--no-compression") {
+      options->compress = false;
+      continue;
+    }
+    if (flag == "--help" || flag == "-h" || i + 1 >= argc) return false;
+    const std::string value = argv[++i];
+    char* end = nullptr;
+    if (flag == "--rig") {
+      options->rig = value;
+    } else if (flag == "--errors") {
+      options->errors = value;
+    } else if (flag == "--motion") {
+      options->motion = value;
+    } else if (flag == "--output") {
+      options->output = value;
+    } else if (flag == "--seed") {
+      options->seed = static_cast<unsigned>(std::strtoul(value.c_str(), &end, 10));
+    } else if (flag == "--duration") {
+      options->duration = std::strtod(value.c_str(), &end);
+    } else if (flag == "--mocap-rate") {
+      options->mocap_rate = std::strtod(value.c_str(), &end);
+    } else {
+      std::cerr << "simulate_rig: unknown option " << flag << "\n";
+      return false;
+    }
+    if (end != nullptr && (*end != '\0' || end == value.c_str())) {
+      std::cerr << "simulate_rig: " << flag << " needs a number, not '" << value << "'\n";
+      return false;
+    }
+  }
+  if (options->output.empty()) {
+    std::cerr << "simulate_rig: --output is required\n";
+    return false;
+  }
+  if (!(options->duration >= 0.0) || !(options->mocap_rate > 0.0)) {
+    std::cerr << "simulate_rig: --duration must be >= 0 and --mocap-rate > 0\n";
+    return false;
+  }
+  return true;
+}
+
+// A progress bar on a terminal; a line every 10 % otherwise.
+class Progress {
+ public:
+  explicit Progress(long total) : total_(std::max(1L, total)), terminal_(isatty(2) != 0) {}
+  void update(long done) {
+    const int percent = static_cast<int>(100 * done / total_);
+    if (percent == last_percent_ || (!terminal_ && percent % 10 != 0)) return;
+    last_percent_ = percent;
+    const int filled = percent / 4;
+    std::fprintf(stderr, "%s[%-25s] %3d%% %ld/%ld captures%s", terminal_ ? "\r" : "",
+                 std::string(filled, '#').c_str(), percent, done, total_, terminal_ ? "" : "\n");
+    if (terminal_ && done >= total_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  long total_;
+  bool terminal_;
+  int last_percent_ = -1;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (!parse(argc, argv, &options)) {
+    usage();
+    return 2;
+  }
+  try {
+    skeleton_fusion::SimulationBagOptions bag_options;
+    bag_options.rig_file = options.rig;
+    bag_options.errors_file = options.errors;
+    bag_options.motion = options.motion;
+    bag_options.output = options.output;
+    bag_options.seed = options.seed;
+    bag_options.duration = options.duration;
+    bag_options.mocap_rate = options.mocap_rate;
+    bag_options.depth = options.depth;
+    bag_options.compress = options.compress;
+    const auto start = std::chrono::steady_clock::now();
+    std::unique_ptr<Progress> progress;
+    const skeleton_fusion::SimulationBagSummary summary =
+        skeleton_fusion::writeSimulationBag(bag_options, [&progress](long done, long total) {
+          if (!progress) progress = std::make_unique<Progress>(total);
+          progress->update(done);
+        });
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "simulate_rig: %s: %.1f s of '%s' seen by %d sensors, %ld captures, "
+                 "%ld MoCap frames, written in %.2f s\n", options.output.c_str(), summary.duration,
+                 summary.motion_name.c_str(), summary.sensors, summary.captures,
+                 summary.mocap_frames, seconds);
+  } catch (const std::exception& error) {
+    std::cerr << "simulate_rig: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

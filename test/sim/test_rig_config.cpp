@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include "skeleton_fusion/sim/rig_config.h"
+
+using namespace skeleton_fusion::sim;
+
+namespace {
+const std::string kConfigDir = SKELETON_FUSION_SOURCE_DIR "/config/";
+
+const char* kGoodSensor = R"(
+sensors:
+  - name: xtion1
+    position: [2.5, 0.0, 1.3]
+    look_at: [0.0, 0.0, 0.9]
+    intrinsics: {fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5, width: 640, height: 480}
+    resolution: [160, 120]
+)";
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseRigConfig(text, "test.yaml");
+  } catch (const RigConfigError& error) {
+    return error.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(RigConfig, ShippedRigsLoadWithScaledIntrinsics) {
+  for (const auto& [file, count] : {std::pair<std::string, size_t>{"rig_2_xtion.yaml", 2},
+                                    {"rig_3_xtion.yaml", 3}, {"rig_4_xtion.yaml", 4}}) {
+    const RigConfig rig = loadRigConfig(kConfigDir + file);
+    ASSERT_EQ(rig.sensors.size(), count) << file;
+    for (const SensorConfig& sensor : rig.sensors) {
+      EXPECT_EQ(sensor.intrinsics.width, 320);
+      EXPECT_NEAR(sensor.intrinsics.fx, 285.15, 1e-9);
+      EXPECT_NEAR(sensor.intrinsics.cx, 159.5, 1e-9);
+      EXPECT_DOUBLE_EQ(sensor.min_range, 0.8);
+      EXPECT_DOUBLE_EQ(sensor.max_range, 3.5);
+      // Every sensor looks at the centre of the scene from 2.3 to 2.6 m.
+      const double distance = sensor.camera().toCamera(Eigen::Vector3d(0, 0, 0.9)).z();
+      EXPECT_GT(distance, 2.3);
+      EXPECT_LT(distance, 2.6);
+    }
+  }
+  const RigConfig rig = loadRigConfig(kConfigDir + "rig_3_xtion.yaml");
+  EXPECT_EQ(rig.sensors[1].opticalFrame(), "xtion2_depth_optical_frame");
+}
+
+TEST(RigConfig, ResolutionRescalesTheNativeIntrinsics) {
+  const RigConfig rig = parseRigConfig(kGoodSensor, "test.yaml");
+  EXPECT_NEAR(rig.sensors[0].intrinsics.fx, 570.3 / 4, 1e-9);
+  EXPECT_NEAR(rig.sensors[0].intrinsics.cy, 59.5, 1e-9);
+  EXPECT_DOUBLE_EQ(rig.sensors[0].rate, 30.0);
+}
+
+TEST(RigConfig, BadFilesNameTheKey) {
+  std::string text = kGoodSensor;
+  const size_t look_at = text.find("    look_at");
+  const std::string missing = errorOf(text.erase(look_at, text.find('\n', look_at) + 1 - look_at));
+  EXPECT_NE(missing.find("sensor xtion1"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("look_at"), std::string::npos) << missing;
+
+  text = kGoodSensor;
+  const std::string zero_fx = errorOf(text.replace(text.find("fx: 570.3"), 9, "fx: 0"));
+  EXPECT_NE(zero_fx.find("intrinsics"), std::string::npos) << zero_fx;
+  EXPECT_NE(zero_fx.find("fx=0"), std::string::npos) << zero_fx;
+
+  text = kGoodSensor;
+  const std::string big = errorOf(text.replace(text.find("[160, 120]"), 10, "[1280, 960]"));
+  EXPECT_NE(big.find("resolution"), std::string::npos) << big;
+
+  text = kGoodSensor;
+  const std::string word = errorOf(text.replace(text.find("2.5, 0.0"), 3, "far"));
+  EXPECT_NE(word.find("position[0]"), std::string::npos) << word;
+
+  const std::string twice = errorOf(std::string(kGoodSensor) + std::string(kGoodSensor).substr(10));
+  EXPECT_NE(twice.find("twice"), std::string::npos) << twice;
+
+  EXPECT_NE(errorOf("sensors: []").find("non-empty"), std::string::npos);
+  EXPECT_THROW(loadRigConfig("/nonexistent/rig.yaml"), RigConfigError);
+}
