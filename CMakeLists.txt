@@ -133,4 +133,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_simulation_bag skeleton_fusion_ros gtest_main)
   target_compile_definitions(test_simulation_bag PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  # Graph tests (rostest: a master of their own).
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_simulator_graph test/ros/simulator_graph.test
+    test/ros/test_simulator_graph.cpp)
+  target_link_libraries(test_simulator_graph ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_simulator_graph ${PROJECT_NAME}_generate_messages_cpp)
+  target_include_directories(test_simulator_graph PRIVATE include)
+  target_include_directories(test_simulator_graph SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endif()

@@ -79,6 +79,9 @@ double BodyProportions::standingPelvisHeight() const {
   return ankle_height + kStandingLegExtension * legLength();
 }
 
+Eigen::Vector2d forwardOf(double heading) { return Eigen::Vector2d(std::cos(heading), std::sin(heading)); }
+Eigen::Vector2d leftOf(double heading) { return Eigen::Vector2d(-std::sin(heading), std::cos(heading)); }
+
 Eigen::Vector3d hipJoint(const BodyPose& pose, const BodyProportions& body, int side) {
   return pose.pelvis +
          headingRotation(pose.heading) * Eigen::Vector3d(0.0, sideSign(side) * body.hip_width / 2.0, 0.0);
@@ -181,8 +184,7 @@ void placeFeet(BodyPose& pose, const BodyProportions& body, const std::array<Eig
 }
 
 Eigen::Vector3d standingAnkle(const Stance& stance, const BodyProportions& body, int side) {
-  const Eigen::Vector2d left(-std::sin(stance.heading), std::cos(stance.heading));
-  const Eigen::Vector2d ground = stance.position + sideSign(side) * body.hip_width / 2.0 * left;
+  const Eigen::Vector2d ground = stance.position + sideSign(side) * body.hip_width / 2.0 * leftOf(stance.heading);
   return Eigen::Vector3d(ground.x(), ground.y(), body.ankle_height);
 }
 

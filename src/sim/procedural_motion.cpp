@@ -23,7 +23,9 @@ constexpr double kGaitSettleTime = 1.5;  // s left after the path's end for the 
 // Each speed ramp is worth half its time of cruising.
 static_assert(kWalkStartStopTime == 2.0 * kGaitStartTime + 2.0 * (kCruiseRampTime / 2.0) + kGaitSettleTime,
               "walk_circle's time budget");
-constexpr double kStepLengthPerHeight = 0.29;  // at 1 m/s; grows with the square root of the speed
+// Steps are kStepLengthPerHeight x H long at kReferenceSpeed, growing with the speed's square root.
+constexpr double kStepLengthPerHeight = 0.29;
+constexpr double kReferenceSpeed = 1.0;  // m/s
 constexpr double kWalkHeelStrikePerHeight = 0.01;  // ~2 cm: the foot lands heel first, toes up
 constexpr double kWalkHeelRisePerHeight = 0.034;  // ~6 cm at toe-off: the foot rolls onto the toes
 constexpr double kWalkNarrowing = 0.4;   // walking feet land 0.6 hip widths apart (~11 cm)
@@ -34,7 +36,7 @@ constexpr double kMinWalkingSpeed = 0.5, kMaxWalkingSpeed = 1.2;
 constexpr double kMinCircleRadius = 0.5, kMaxCircleRadius = 1.5;  // m
 constexpr double kTurnRate = M_PI / 3.0;   // rad/s cruising (60 deg/s)
 constexpr double kTurnStepPeriod = 0.5;    // s between the lift-offs of alternate feet
-constexpr double kDemoTurnAngle = 2.5 * M_PI;  // a full turn, then a quarter to face the origin
+constexpr double kDemoTurnAngle = 2.5 * M_PI;  // nominal: a full turn and a quarter, to face the origin
 
 // --- Poses -----------------------------------------------------------------------------------
 // Winter's segment table: head, arms and trunk (HAT) are 0.678 of the body mass, their centre
@@ -85,8 +87,9 @@ struct Keyframe {
   BodyPose pose;
 };
 
-Eigen::Vector2d forwardOf(double heading) { return Eigen::Vector2d(std::cos(heading), std::sin(heading)); }
-Eigen::Vector2d leftOf(double heading) { return Eigen::Vector2d(-std::sin(heading), std::cos(heading)); }
+double uniformIn(std::mt19937& random, double low, double high) {
+  return std::uniform_real_distribution<double>(low, high)(random);
+}
 
 void requireDuration(const std::string& name, double duration, double minimum) {
   if (duration < minimum) {
@@ -163,7 +166,7 @@ Clip plantedClip(double duration, const Stance& start, const BodyProportions& bo
 // --- The motions -----------------------------------------------------------------------------
 
 double stepPeriodFor(double speed, const BodyProportions& body) {
-  const double step_length = kStepLengthPerHeight * body.height() * std::sqrt(speed / 1.0);
+  const double step_length = kStepLengthPerHeight * body.height() * std::sqrt(speed / kReferenceSpeed);
   return step_length / speed;
 }
 
@@ -278,6 +281,7 @@ Clip bendToFloor(const ProceduralOptions& options, double duration, const Stance
     arm.flexion = flexion;
     arm.bend = kBendElbowBend;
   }
+  // At the default duration: rest 0.5 s, down 2.5 s, hold 1 s, up 2.5 s, rest 1.5 s.
   const double scale = duration / kBendDefaultDuration;
   std::vector<Keyframe> keys = {{0.0, standing},      {0.5 * scale, standing}, {3.0 * scale, bottom},
                                 {4.0 * scale, bottom}, {6.5 * scale, standing}, {duration, standing}};
@@ -300,6 +304,8 @@ Clip arms(const ProceduralOptions& options, double duration, const Stance& start
   wave_arm.internal_rotation = -kWaveExternalRotation;
   wave_arm.bend = kWaveElbowBend;
 
+  // At the default duration: rest 0.5 s, both arms up 2 s, hold 0.5 s, down 2 s, the right arm
+  // out 1 s, waving 3.5 s, down 1 s, rest 0.5 s.
   const double scale = duration / kArmsDefaultDuration;
   const double wave_start = 6.0 * scale, wave_end = 9.5 * scale;
   std::vector<Keyframe> keys = {{0.0, standing},          {0.5 * scale, standing}, {2.5 * scale, raised},
@@ -317,7 +323,7 @@ Clip arms(const ProceduralOptions& options, double duration, const Stance& start
 // drawn until the upper arm points no more than 35 deg behind the trunk's frontal plane
 // (horizontal extension is limited); its direction is (sin f cos a, side * sin a, -cos f cos a).
 LimbAngles randomArm(std::mt19937& random) {
-  auto uniform = [&random](double low, double high) { return std::uniform_real_distribution<double>(low, high)(random); };
+  auto uniform = [&random](double low, double high) { return uniformIn(random, low, high); };
   const double most_behind = -std::sin(35.0 * M_PI / 180.0);
   LimbAngles arm;
   do {
@@ -330,7 +336,7 @@ LimbAngles randomArm(std::mt19937& random) {
 }
 
 BodyPose randomPose(std::mt19937& random, const Stance& stance, const BodyProportions& body) {
-  auto uniform = [&random](double low, double high) { return std::uniform_real_distribution<double>(low, high)(random); };
+  auto uniform = [&random](double low, double high) { return uniformIn(random, low, high); };
   BodyPose pose = standingPose(stance, body);
   pose.heading = stance.heading + uniform(-0.35, 0.35);  // pelvis turned over the planted feet
   pose.trunk_flexion = uniform(-0.15, 0.9);              // 9 deg back to 52 deg forwards
@@ -393,7 +399,13 @@ std::vector<std::pair<std::string, Clip>> demoClips(const ProceduralOptions& opt
   }
   std::vector<std::pair<std::string, Clip>> parts;
   parts.emplace_back("walk_circle", walkCircle(options, durations[0], circleStart(options)));
-  parts.emplace_back("turn_in_place", turnInPlace(options, durations[1], kDemoTurnAngle, parts.back().second.end));
+  // A full turn to the left and on until facing the origin (a quarter more after one lap).
+  const Stance walked = parts.back().second.end;
+  const double towards_origin = std::atan2(-walked.position.y(), -walked.position.x());
+  double beyond_full_turn = std::remainder(towards_origin - walked.heading, 2.0 * M_PI);
+  if (beyond_full_turn < 0.0) beyond_full_turn += 2.0 * M_PI;
+  parts.emplace_back("turn_in_place",
+                     turnInPlace(options, durations[1], 2.0 * M_PI + beyond_full_turn, walked));
   parts.emplace_back("squats", squats(options, durations[2], parts.back().second.end));
   parts.emplace_back("arms", arms(options, durations[3], parts.back().second.end));
   return parts;

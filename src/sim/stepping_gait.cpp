@@ -47,8 +47,6 @@ double sinking(double from_landing) {
   const double c = std::cos(M_PI / 2.0 * from_landing / (from_landing < 0.0 ? kBefore : kAfter));
   return c * c;
 }
-
-Eigen::Vector2d leftOf(double heading) { return Eigen::Vector2d(-std::sin(heading), std::cos(heading)); }
 }  // namespace
 
 CruiseProfile::CruiseProfile(double cruise_speed, double move_time, double ramp_time)

@@ -467,7 +467,7 @@ TEST(ProceduralMotion, WalkCircleGoesAroundTheOriginAtTheWalkingSpeed) {
   }
 }
 
-TEST(ProceduralMotion, WalkCirclePlantsTheFeetAlternatelyWithoutSkating) {
+TEST(ProceduralMotion, WalkCirclePlantsTheFeetAlternatelyAndSwingsTheArms) {
   const BodyProportions body;
   const Motion motion = motionNamed("walk_circle", 60.0);
   EXPECT_LT(worstFootSkate(motion, body.ankle_height), 0.02);
@@ -658,11 +658,18 @@ TEST(ProceduralMotion, DemoChainsItsPartsWithoutJumps) {
   const Skeleton& turned = motion.frames[squats_start];
   const Eigen::Vector3d to_origin = -turned.positions[core::kTorso];
   EXPECT_NEAR(std::remainder(facingAngle(turned) - std::atan2(to_origin.y(), to_origin.x()), 2.0 * M_PI), 0.0, 0.05);
-  // A given duration stretches every part alike.
+  // A given duration stretches every part alike; the walk then ends elsewhere on the circle, and
+  // the turn still ends facing the origin.
   ProceduralOptions longer;
-  longer.duration = 2.0 * (segments.back().start + segments.back().duration);
+  longer.duration = 1.5 * (segments.back().start + segments.back().duration);
   const std::vector<MotionSegment> stretched = demoSegments(longer);
   for (size_t i = 0; i < segments.size(); ++i) {
-    EXPECT_NEAR(stretched[i].duration, 2.0 * segments[i].duration, 1.0 / options.rate);  // both on frames
+    EXPECT_NEAR(stretched[i].duration, 1.5 * segments[i].duration, 1.0 / options.rate);  // both on frames
   }
+  const Motion slower = makeProceduralMotion("demo", longer);
+  const Skeleton& slower_turned = slower.frames[static_cast<size_t>(std::lround(stretched[2].start / dt))];
+  const Eigen::Vector3d slower_to_origin = -slower_turned.positions[core::kTorso];
+  EXPECT_NEAR(std::remainder(facingAngle(slower_turned) - std::atan2(slower_to_origin.y(), slower_to_origin.x()), 2.0 * M_PI),
+              0.0, 0.05);
+  EXPECT_GT(std::abs(std::remainder(facingAngle(slower_turned) - facingAngle(turned), 2.0 * M_PI)), 0.5);
 }

@@ -96,6 +96,10 @@ struct Stance {
   double heading = 0.0;
 };
 
+// Horizontal unit vectors ahead of and to the left of a body facing `heading`.
+Eigen::Vector2d forwardOf(double heading);
+Eigen::Vector2d leftOf(double heading);
+
 // Resting arms: slightly away from the body (the hands clear the thighs) and slightly bent.
 constexpr double kRestingArmAbduction = 0.08;  // rad
 constexpr double kRestingElbowBend = 0.2;      // rad

@@ -1,0 +1,98 @@
+// rostest: the simulator nodelet in a manager publishes what a real rig would.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <map>
+#include <mutex>
+
+#include "skeleton_fusion/SkeletonArray.h"
+
+namespace sf = skeleton_fusion;
+
+namespace {
+struct Recorder {
+  std::mutex mutex;
+  std::map<std::string, std::vector<ros::Time>> stamps;
+  std::map<std::string, std::string> frames;
+  int tracked = 0;
+  size_t mask_pixels = 0;
+
+  void add(const std::string& topic, const std_msgs::Header& header) {
+    std::lock_guard<std::mutex> lock(mutex);
+    stamps[topic].push_back(header.stamp);
+    frames[topic] = header.frame_id;
+  }
+};
+}  // namespace
+
+TEST(SimulatorGraph, PublishesSkeletonsMasksCameraInfoTfAndGroundTruth) {
+  ros::NodeHandle nh;
+  Recorder recorder;
+  auto skeletons = nh.subscribe<sf::SkeletonArray>("xtion1/skeletons", 100,
+      [&](const sf::SkeletonArray::ConstPtr& message) {
+        recorder.add("skeletons", message->header);
+        std::lock_guard<std::mutex> lock(recorder.mutex);
+        recorder.tracked += message->skeletons.empty() ? 0 : 1;
+      });
+  auto masks = nh.subscribe<sensor_msgs::Image>("xtion1/user_mask", 100,
+      [&](const sensor_msgs::Image::ConstPtr& message) {
+        recorder.add("user_mask", message->header);
+        std::lock_guard<std::mutex> lock(recorder.mutex);
+        for (uint8_t label : message->data) recorder.mask_pixels += label != 0;
+      });
+  auto infos = nh.subscribe<sensor_msgs::CameraInfo>("xtion1/camera_info", 100,
+      [&](const sensor_msgs::CameraInfo::ConstPtr& message) { recorder.add("camera_info", message->header); });
+  auto mocap = nh.subscribe<sf::SkeletonArray>("/mocap/skeletons", 500,
+      [&](const sf::SkeletonArray::ConstPtr& message) { recorder.add("mocap", message->header); });
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const ros::WallTime start = ros::WallTime::now();
+  while (ros::WallTime::now() - start < ros::WallDuration(20.0)) {
+    {
+      std::lock_guard<std::mutex> lock(recorder.mutex);
+      if (recorder.stamps["skeletons"].size() >= 60 && recorder.stamps["mocap"].size() >= 200) break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  spinner.stop();
+
+  std::lock_guard<std::mutex> lock(recorder.mutex);
+  const auto& skeleton_stamps = recorder.stamps["skeletons"];
+  ASSERT_GE(skeleton_stamps.size(), 60u) << "xtion1/skeletons is not published";
+  // 30 Hz: 60 frames span about 2 s.
+  const double span = (skeleton_stamps[59] - skeleton_stamps[0]).toSec();
+  EXPECT_NEAR(span, 59.0 / 30.0, 0.1);
+  EXPECT_EQ(recorder.frames["skeletons"], "xtion1_depth_optical_frame");
+  EXPECT_EQ(recorder.frames["user_mask"], "xtion1_depth_optical_frame");
+  EXPECT_EQ(recorder.frames["mocap"], "world");
+  EXPECT_GT(recorder.tracked, 30);
+  EXPECT_GT(recorder.mask_pixels, 60u * 1000u);
+  // The three topics of one capture carry one stamp.
+  const auto& mask_stamps = recorder.stamps["user_mask"];
+  const auto& info_stamps = recorder.stamps["camera_info"];
+  const size_t common = std::min({skeleton_stamps.size(), mask_stamps.size(), info_stamps.size()});
+  for (size_t i = 0; i + 1 < common; ++i) {
+    EXPECT_EQ(skeleton_stamps[i], mask_stamps[i]) << i;
+    EXPECT_EQ(skeleton_stamps[i], info_stamps[i]) << i;
+  }
+  EXPECT_GE(recorder.stamps["mocap"].size(), 200u);
+  // The sensors' static TF: xtion1 stands 2.5 m along +x at 1.3 m height.
+  ASSERT_TRUE(buffer.canTransform("world", "xtion1_depth_optical_frame", ros::Time(0)));
+  const geometry_msgs::TransformStamped transform =
+      buffer.lookupTransform("world", "xtion1_depth_optical_frame", ros::Time(0));
+  EXPECT_NEAR(transform.transform.translation.x, 2.5, 1e-6);
+  EXPECT_NEAR(transform.transform.translation.z, 1.3, 1e-6);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_simulator_graph");
+  return RUN_ALL_TESTS();
+}
