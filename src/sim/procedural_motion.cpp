@@ -49,6 +49,7 @@ constexpr double kRestTime = 0.5;  // s standing still at both ends of the non-s
 constexpr double kPoseReachMargin = 0.99;
 
 constexpr double kSquatPeriod = 3.0;          // s per squat (nominal)
+constexpr double kSquatsDefaultDuration = 2.0 * kRestTime + 3.0 * kSquatPeriod;  // three squats
 constexpr double kMinSquatPeriod = 1.5;       // s
 constexpr double kSquatDepthPerHeight = 0.24; // hips down 0.42 m for 1.75 m: thighs ~horizontal
 constexpr double kSquatTrunkFlexion = 0.6;    // rad
@@ -73,6 +74,7 @@ constexpr double kWaveFrequency = 1.5;         // Hz
 constexpr double kWaveFadeTime = 0.4;          // s for the wave to start and to die away
 
 constexpr double kRandomKeyInterval = 2.0;  // s between random poses (nominal)
+constexpr double kRandomDefaultDuration = 6.0 * kRandomKeyInterval;  // five random poses
 constexpr double kRandomCrouchPerHeight = 0.08;  // up to 0.14 m of knee bend
 
 // A motion as a pose over time, before sampling.
@@ -377,7 +379,7 @@ Stance circleStart(const ProceduralOptions& options) {
   return stance;
 }
 
-constexpr double kDemoSquatsDuration = 7.0;  // s: two squats
+constexpr double kDemoSquatsDuration = 2.0 * kRestTime + 2.0 * kSquatPeriod;  // two squats
 
 // The demo's parts, each starting where the previous one ended.
 std::vector<std::pair<std::string, Clip>> demoClips(const ProceduralOptions& options) {
@@ -458,10 +460,10 @@ Clip clipNamed(const std::string& name, const ProceduralOptions& options) {
   if (name == "turn_in_place") {
     return turnInPlace(options, duration_or(turnDefaultDuration(2.0 * M_PI)), 2.0 * M_PI, origin);
   }
-  if (name == "squats") return squats(options, duration_or(2.0 * kRestTime + 3.0 * kSquatPeriod), origin);
+  if (name == "squats") return squats(options, duration_or(kSquatsDefaultDuration), origin);
   if (name == "arms") return arms(options, duration_or(kArmsDefaultDuration), origin);
   if (name == "bend_to_floor") return bendToFloor(options, duration_or(kBendDefaultDuration), origin);
-  if (name == "random_poses") return randomPoses(options, duration_or(6.0 * kRandomKeyInterval), origin);
+  if (name == "random_poses") return randomPoses(options, duration_or(kRandomDefaultDuration), origin);
   if (name == "demo") return demo(options);
   std::string known;
   for (const std::string& motion : kMotionNames) known += (known.empty() ? "" : ", ") + motion;

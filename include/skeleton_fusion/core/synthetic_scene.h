@@ -1,9 +1,9 @@
-// A small synthetic scene for the demo, the engine's tests and the benchmark: a person walking
+// A small synthetic scene for the engine's tests and the benchmark: a person walking
 // a circle, watched by sensors on a ring, each giving a NiTE-like skeleton (jitter growing with
 // the square of distance, outlier joints, left/right swaps when the person turns away, the far
 // leg collapsing onto the near one when seen side-on) and a user mask (the true body rendered
 // with slightly wider shapes than the fusion's own). It is a stand-in until the full rig
-// simulator exists; its errors depend only on the truth and the random seed, never on the fusion.
+// simulator; its errors depend only on the truth and the random seed, never on the fusion.
 #pragma once
 
 #include <random>
