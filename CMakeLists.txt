@@ -55,7 +55,8 @@ add_library(skeleton_fusion_sim
   src/sim/kinematic_body.cpp
   src/sim/stepping_gait.cpp
   src/sim/procedural_motion.cpp
-  src/sim/motion_source.cpp)
+  src/sim/motion_source.cpp
+  src/sim/simulation_spec.cpp)
 target_include_directories(skeleton_fusion_sim SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(skeleton_fusion_sim skeleton_fusion_core ${YAML_CPP_LIBRARIES})
 

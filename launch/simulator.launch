@@ -8,6 +8,7 @@
   <arg name="motion" default="builtin:demo"
        doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo) or a BVH file"/>
   <arg name="seed" default="1" doc="random seed of the sensors' errors"/>
+  <arg name="rate" default="0" doc="rate of every sensor in Hz; 0 keeps the rig file's (30), 20 is the paper's"/>
   <arg name="depth" default="false" doc="also publish each sensor's depth/image_raw"/>
   <arg name="loop" default="true" doc="start the motion again when it ends"/>
   <arg name="manager" default="" doc="nodelet manager to load into; empty: a manager of its own"/>
@@ -24,6 +25,7 @@
     <param name="errors" value="$(arg errors)"/>
     <param name="motion" value="$(arg motion)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="rate" value="$(arg rate)"/>
     <param name="depth" value="$(arg depth)"/>
     <param name="loop" value="$(arg loop)"/>
   </node>

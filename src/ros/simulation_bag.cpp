@@ -6,22 +6,20 @@
 #include <algorithm>
 
 #include "skeleton_fusion/ros/simulation_messages.h"
-#include "skeleton_fusion/sim/motion_source.h"
+#include <stdexcept>
 
 namespace skeleton_fusion {
 
 SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
                                         const std::function<void(long, long)>& progress) {
-  const sim::RigConfig rig = sim::loadRigConfig(options.rig_file);
-  const sim::NiteErrorParams errors = sim::loadNiteErrorParams(options.errors_file);
-  sim::MotionSourceOptions motion_options;
-  motion_options.duration = options.duration;
-  motion_options.seed = options.seed;
-  const sim::Motion motion = sim::loadMotionSource(options.motion, motion_options);
-  sim::SimulatorOptions simulator_options;
-  simulator_options.seed = options.seed;
-  simulator_options.depth_images = options.depth;
-  sim::RigSimulator simulator(rig, errors, motion, simulator_options);
+  if (!(options.mocap_rate > 0.0)) {
+    throw std::invalid_argument("MoCap rate " + std::to_string(options.mocap_rate) +
+                                " Hz must be positive");
+  }
+  sim::RigSimulator simulator = sim::makeSimulator(options.simulation);
+  const sim::RigConfig& rig = simulator.rig();
+  const sim::Motion& motion = simulator.motion();
+  const bool depth = options.simulation.depth_images;
 
   rosbag::Bag bag(options.output, rosbag::bagmode::Write);
   // Masks are mostly background: LZ4 shrinks them about tenfold at little cost.
@@ -52,7 +50,7 @@ SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
     bag.write(ns + "/skeletons", when, skeletonsMessage(capture, sensor));
     bag.write(ns + "/user_mask", when, userMaskMessage(capture, sensor));
     bag.write(ns + "/camera_info", when, cameraInfoMessage(capture, sensor));
-    if (options.depth) bag.write(ns + "/depth/image_raw", when, depthMessage(capture, sensor));
+    if (depth) bag.write(ns + "/depth/image_raw", when, depthMessage(capture, sensor));
     ++summary.captures;
     if (progress) progress(summary.captures, total);
   }

@@ -2,7 +2,7 @@
 
 #include "skeleton_fusion/ros/simulation_messages.h"
 #include "skeleton_fusion/ros/skeleton_markers.h"
-#include "skeleton_fusion/sim/motion_source.h"
+#include "skeleton_fusion/sim/simulation_spec.h"
 
 namespace skeleton_fusion {
 
@@ -17,12 +17,14 @@ void restamp(Message* message, const ros::Time& origin, double t) {
 }  // namespace
 
 SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  pnh_.param<std::string>("rig", rig_file_, SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml");
-  pnh_.param<std::string>("errors", errors_file_,
+  pnh_.param<std::string>("rig", spec_.rig_file,
+                          SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml");
+  pnh_.param<std::string>("errors", spec_.errors_file,
                           SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml");
-  pnh_.param<std::string>("motion", motion_spec_, "builtin:demo");
+  pnh_.param<std::string>("motion", spec_.motion, "builtin:demo");
   pnh_.param("seed", seed_, 1);
-  pnh_.param("depth", depth_, false);
+  pnh_.param("rate", spec_.rate, 0.0);
+  pnh_.param("depth", spec_.depth_images, false);
   pnh_.param("loop", loop_, true);
   pnh_.param("mocap_rate", mocap_rate_, 120.0);
   if (!(mocap_rate_ > 0.0)) {
@@ -35,21 +37,18 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
 
 void SimulatorRos::start(const ros::SteadyTimerEvent&) {
   try {
-    rig_ = sim::loadRigConfig(rig_file_);
-    errors_ = sim::loadNiteErrorParams(errors_file_);
-    sim::MotionSourceOptions options;
-    options.seed = static_cast<unsigned>(seed_);
-    motion_ = sim::loadMotionSource(motion_spec_, options);
+    restart();
   } catch (const std::exception& error) {
     ROS_ERROR("simulator: %s; not simulating", error.what());
     return;
   }
+  rig_ = simulator_->rig();
   for (const sim::SensorConfig& sensor : rig_.sensors) {
     SensorPublishers publishers;
     publishers.skeletons = nh_.advertise<SkeletonArray>(sensor.name + "/skeletons", 10);
     publishers.user_mask = nh_.advertise<sensor_msgs::Image>(sensor.name + "/user_mask", 10);
     publishers.camera_info = nh_.advertise<sensor_msgs::CameraInfo>(sensor.name + "/camera_info", 10);
-    if (depth_) {
+    if (spec_.depth_images) {
       publishers.depth = nh_.advertise<sensor_msgs::Image>(sensor.name + "/depth/image_raw", 10);
     }
     publishers_.push_back(publishers);
@@ -60,16 +59,15 @@ void SimulatorRos::start(const ros::SteadyTimerEvent&) {
       pnh_.advertise<visualization_msgs::MarkerArray>("sensor_markers", 2 * rig_.sensors.size());
   static_broadcaster_.sendTransform(sensorTransforms(rig_, ros::Time::now()));
   ROS_INFO("simulator: %zu sensors from %s watching '%s' (%.1f s), seed %d", rig_.sensors.size(),
-           rig_file_.c_str(), motion_.name.c_str(), motion_.duration(), seed_);
-  restart();
+           spec_.rig_file.c_str(), simulator_->motion().name.c_str(),
+           simulator_->motion().duration(), seed_);
   tick_timer_ = nh_.createSteadyTimer(ros::WallDuration(0.002), &SimulatorRos::tick, this);
 }
 
 void SimulatorRos::restart() {
-  sim::SimulatorOptions options;
-  options.seed = static_cast<unsigned>(seed_ + laps_);
-  options.depth_images = depth_;
-  simulator_ = std::make_unique<sim::RigSimulator>(rig_, errors_, motion_, options);
+  // Each lap of the motion gets other errors.
+  spec_.seed = static_cast<unsigned>(seed_ + laps_);
+  simulator_ = std::make_unique<sim::RigSimulator>(sim::makeSimulator(spec_));
   origin_ = ros::Time::now();
   wall_origin_ = ros::WallTime::now();
   has_pending_ = false;
@@ -79,7 +77,7 @@ void SimulatorRos::restart() {
 void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
   if (!simulator_) return;
   const double elapsed = (ros::WallTime::now() - wall_origin_).toSec();
-  for (double t = mocap_index_ / mocap_rate_; t <= elapsed && t <= motion_.duration();
+  for (double t = mocap_index_ / mocap_rate_; t <= elapsed && t <= simulator_->motion().duration();
        t = ++mocap_index_ / mocap_rate_) {
     SkeletonArray mocap = mocapMessage(simulator_->truthAt(t), t, rig_.world_frame);
     restamp(&mocap, origin_, t);
@@ -96,11 +94,16 @@ void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
       if (!simulator_->next(&pending_)) {
         if (!loop_) {
           simulator_.reset();
-          ROS_INFO("simulator: motion '%s' ended", motion_.name.c_str());
+          ROS_INFO("simulator: motion '%s' ended", spec_.motion.c_str());
           return;
         }
         ++laps_;
-        restart();
+        try {
+          restart();
+        } catch (const std::exception& error) {
+          ROS_ERROR("simulator: %s; stopped", error.what());
+          simulator_.reset();
+        }
         return;
       }
       has_pending_ = true;
@@ -126,7 +129,7 @@ void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
                             palette[pending_.sensor % 4], 0.2, &markers);
       sensor_markers_publisher_.publish(markers);
     }
-    if (depth_) {
+    if (spec_.depth_images) {
       sensor_msgs::Image depth = depthMessage(pending_, sensor);
       restamp(&depth, origin_, pending_.stamp);
       publishers.depth.publish(depth);

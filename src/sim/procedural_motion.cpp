@@ -36,7 +36,7 @@ constexpr double kMinWalkingSpeed = 0.5, kMaxWalkingSpeed = 1.2;
 constexpr double kMinCircleRadius = 0.5, kMaxCircleRadius = 1.5;  // m
 constexpr double kTurnRate = M_PI / 3.0;   // rad/s cruising (60 deg/s)
 constexpr double kTurnStepPeriod = 0.5;    // s between the lift-offs of alternate feet
-constexpr double kDemoTurnAngle = 2.5 * M_PI;  // nominal: a full turn and a quarter, to face the origin
+constexpr double kDemoTurnAngle = 2.75 * M_PI;  // nominal: a full turn and three quarters, to face +x
 
 // --- Poses -----------------------------------------------------------------------------------
 // Winter's segment table: head, arms and trunk (HAT) are 0.678 of the body mass, their centre
@@ -401,10 +401,11 @@ std::vector<std::pair<std::string, Clip>> demoClips(const ProceduralOptions& opt
   }
   std::vector<std::pair<std::string, Clip>> parts;
   parts.emplace_back("walk_circle", walkCircle(options, durations[0], circleStart(options)));
-  // A full turn to the left and on until facing the origin (a quarter more after one lap).
+  // A full turn to the left and on until facing +x, where the rigs' frontal sensor stands (three
+  // quarters more after one lap), so that the squats and arms are seen from the front by it.
   const Stance walked = parts.back().second.end;
-  const double towards_origin = std::atan2(-walked.position.y(), -walked.position.x());
-  double beyond_full_turn = std::remainder(towards_origin - walked.heading, 2.0 * M_PI);
+  const double towards_frontal_sensor = 0.0;
+  double beyond_full_turn = std::remainder(towards_frontal_sensor - walked.heading, 2.0 * M_PI);
   if (beyond_full_turn < 0.0) beyond_full_turn += 2.0 * M_PI;
   parts.emplace_back("turn_in_place",
                      turnInPlace(options, durations[1], 2.0 * M_PI + beyond_full_turn, walked));

@@ -14,8 +14,7 @@
 
 #include "skeleton_fusion/core/fusion_engine.h"
 #include "skeleton_fusion/core/joint_error_stats.h"
-#include "skeleton_fusion/sim/motion_source.h"
-#include "skeleton_fusion/sim/rig_simulator.h"
+#include "skeleton_fusion/sim/simulation_spec.h"
 
 namespace core = skeleton_fusion::core;
 namespace sim = skeleton_fusion::sim;
@@ -112,15 +111,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const sim::RigConfig rig = sim::loadRigConfig(options.rig);
-    sim::MotionSourceOptions motion_options;
-    motion_options.duration = options.duration;
-    motion_options.seed = options.seed;
-    const sim::Motion motion = sim::loadMotionSource(options.motion, motion_options);
-    sim::SimulatorOptions simulator_options;
-    simulator_options.seed = options.seed;
-    sim::RigSimulator simulator(rig, sim::loadNiteErrorParams(options.errors), motion,
-                                simulator_options);
+    sim::SimulationSpec spec;
+    spec.rig_file = options.rig;
+    spec.errors_file = options.errors;
+    spec.motion = options.motion;
+    spec.seed = options.seed;
+    spec.duration = options.duration;
+    sim::RigSimulator simulator = sim::makeSimulator(spec);
+    const sim::RigConfig& rig = simulator.rig();
+    const sim::Motion& motion = simulator.motion();
     const int sensor_count = static_cast<int>(rig.sensors.size());
 
     const std::vector<std::string>& methods = core::fusionMethodNames();

@@ -1,6 +1,6 @@
 // simulate_rig: writes the bag a real multi-Xtion rig would record, as fast as it can.
 //   rosrun skeleton_fusion simulate_rig --rig FILE --motion FILE.bvh|builtin:NAME --seed N
-//        [--duration S] [--errors FILE] [--depth] [--mocap-rate HZ] [--no-compression]
+//        [--duration S] [--errors FILE] [--depth] [--rate HZ] [--mocap-rate HZ] [--no-compression]
 //        --output OUT.bag
 // Topics: <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info (one stamp per capture),
 // <sensor>/depth/image_raw with --depth, /mocap/skeletons (ground truth), /tf_static.
@@ -25,6 +25,7 @@ struct Options {
   unsigned seed = 1;
   double duration = 0.0;
   double mocap_rate = 120.0;
+  double rate = 0.0;
   bool depth = false;
   bool compress = true;
 };
@@ -33,13 +34,14 @@ void usage() {
   std::cerr
       << "usage: simulate_rig --output OUT.bag [--rig FILE] [--motion FILE.bvh|builtin:NAME]\n"
          "                    [--seed N] [--duration S] [--errors FILE] [--depth] [--mocap-rate HZ]\n"
-         "                    [--no-compression]\n"
+         "                    [--rate HZ] [--no-compression]\n"
          "  --rig         rig file (default config/rig_3_xtion.yaml)\n"
          "  --motion      a BVH file, or builtin:NAME (default builtin:demo)\n"
          "  --seed        random seed of the sensors' errors (default 1)\n"
          "  --duration    seconds to simulate (default: the whole motion)\n"
          "  --errors      NiTE error model (default config/nite_error_model.yaml)\n"
          "  --depth       also write <sensor>/depth/image_raw (32FC1, metres)\n"
+         "  --rate        sensor rate in Hz for every sensor (default: the rig file's; 20 = the paper's)\n"
          "  --mocap-rate  rate of /mocap/skeletons in Hz (default 120)\n"
          "  --no-compression  write uncompressed chunks (default: LZ4)\n";
 }
@@ -70,6 +72,8 @@ bool parse(int argc, char** argv, Options* options) {
       options->seed = static_cast<unsigned>(std::strtoul(value.c_str(), &end, 10));
     } else if (flag == "--duration") {
       options->duration = std::strtod(value.c_str(), &end);
+    } else if (flag == "--rate") {
+      options->rate = std::strtod(value.c_str(), &end);
     } else if (flag == "--mocap-rate") {
       options->mocap_rate = std::strtod(value.c_str(), &end);
     } else {
@@ -122,14 +126,15 @@ int main(int argc, char** argv) {
   }
   try {
     skeleton_fusion::SimulationBagOptions bag_options;
-    bag_options.rig_file = options.rig;
-    bag_options.errors_file = options.errors;
-    bag_options.motion = options.motion;
+    bag_options.simulation.rig_file = options.rig;
+    bag_options.simulation.errors_file = options.errors;
+    bag_options.simulation.motion = options.motion;
+    bag_options.simulation.seed = options.seed;
+    bag_options.simulation.duration = options.duration;
+    bag_options.simulation.rate = options.rate;
+    bag_options.simulation.depth_images = options.depth;
     bag_options.output = options.output;
-    bag_options.seed = options.seed;
-    bag_options.duration = options.duration;
     bag_options.mocap_rate = options.mocap_rate;
-    bag_options.depth = options.depth;
     bag_options.compress = options.compress;
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<Progress> progress;

@@ -17,11 +17,11 @@ namespace {
 
 sf::SimulationBagOptions options(unsigned seed, const std::string& output) {
   sf::SimulationBagOptions result;
-  result.rig_file = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
-  result.errors_file = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
-  result.motion = "builtin:squats";
-  result.duration = 2.0;
-  result.seed = seed;
+  result.simulation.rig_file = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
+  result.simulation.errors_file = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
+  result.simulation.motion = "builtin:squats";
+  result.simulation.duration = 2.0;
+  result.simulation.seed = seed;
   result.output = output;
   return result;
 }
@@ -102,7 +102,7 @@ TEST(SimulationBag, SameSeedSameBagOtherSeedOther) {
 
 TEST(SimulationBag, BadRigFileIsNamed) {
   sf::SimulationBagOptions bad = options(1, testing::TempDir() + "never.bag");
-  bad.rig_file = "/nonexistent/rig.yaml";
+  bad.simulation.rig_file = "/nonexistent/rig.yaml";
   try {
     sf::writeSimulationBag(bad);
     FAIL() << "a missing rig file was accepted";

@@ -327,7 +327,9 @@ TEST(ProceduralMotion, EveryMotionKeepsItsBonesAndStaysOnTheFloorNearTheOrigin) 
     EXPECT_LT(worst_bone_error, 0.001);
     EXPECT_GE(lowest_ankle, -0.01);
     EXPECT_GE(lowest_ankle, body.ankle_height - 0.001);  // an ankle never sinks into the floor
-    EXPECT_LT(farthest, 1.5);
+    // The rigs' sensors stand 2.5 m from the centre and measure from 0.8 m: a joint within
+    // 1.7 m of the centre stays in their range (the demo's arms, raised sideways 1 m out, reach 1.62 m).
+    EXPECT_LT(farthest, 1.7);
     // Starts and ends standing at rest.
     const Skeleton standing = skeletonOf(standingPose(Stance(), body), body);
     EXPECT_NEAR(at(motion, 0, core::kHead).z(), standing.positions[core::kHead].z(), 1e-9);
@@ -366,6 +368,7 @@ TEST(ProceduralMotion, EveryMotionMovesAtHumanSpeedsAndAccelerations) {
 }
 
 TEST(ProceduralMotion, FrameCountIsDurationTimesRatePlusOne) {
+  EXPECT_EQ(makeProceduralMotion("arms", ProceduralOptions{}).frames.size(), 331u);  // 11 s at 30 Hz
   for (const auto& [name, duration, rate] :
        std::vector<std::tuple<std::string, double, double>>{{"squats", 6.0, 30.0},
                                                             {"arms", 8.0, 20.0},
@@ -653,13 +656,12 @@ TEST(ProceduralMotion, DemoChainsItsPartsWithoutJumps) {
       EXPECT_LT((after - before).norm(), 0.05) << core::jointName(joint);
     }
   }
-  // The turn leaves the walker facing the origin for the squats and the arms.
+  // The turn leaves the walker facing +x (the rigs' frontal sensor) for the squats and the arms.
   const size_t squats_start = static_cast<size_t>(std::lround(segments[2].start / dt));
   const Skeleton& turned = motion.frames[squats_start];
-  const Eigen::Vector3d to_origin = -turned.positions[core::kTorso];
-  EXPECT_NEAR(std::remainder(facingAngle(turned) - std::atan2(to_origin.y(), to_origin.x()), 2.0 * M_PI), 0.0, 0.05);
+  EXPECT_NEAR(std::remainder(facingAngle(turned), 2.0 * M_PI), 0.0, 0.05);
   // A given duration stretches every part alike; the walk then ends elsewhere on the circle, and
-  // the turn still ends facing the origin.
+  // the turn still ends facing +x.
   ProceduralOptions longer;
   longer.duration = 1.5 * (segments.back().start + segments.back().duration);
   const std::vector<MotionSegment> stretched = demoSegments(longer);
@@ -668,8 +670,6 @@ TEST(ProceduralMotion, DemoChainsItsPartsWithoutJumps) {
   }
   const Motion slower = makeProceduralMotion("demo", longer);
   const Skeleton& slower_turned = slower.frames[static_cast<size_t>(std::lround(stretched[2].start / dt))];
-  const Eigen::Vector3d slower_to_origin = -slower_turned.positions[core::kTorso];
-  EXPECT_NEAR(std::remainder(facingAngle(slower_turned) - std::atan2(slower_to_origin.y(), slower_to_origin.x()), 2.0 * M_PI),
-              0.0, 0.05);
-  EXPECT_GT(std::abs(std::remainder(facingAngle(slower_turned) - facingAngle(turned), 2.0 * M_PI)), 0.5);
+  EXPECT_NEAR(std::remainder(facingAngle(slower_turned), 2.0 * M_PI), 0.0, 0.05);
+  EXPECT_GT((slower_turned.positions[core::kTorso] - turned.positions[core::kTorso]).norm(), 0.3);
 }

@@ -2,8 +2,8 @@
 // a circle, watched by sensors on a ring, each giving a NiTE-like skeleton (jitter growing with
 // the square of distance, outlier joints, left/right swaps when the person turns away, the far
 // leg collapsing onto the near one when seen side-on) and a user mask (the true body rendered
-// with slightly wider shapes than the fusion's own). It is a stand-in until the full rig
-// simulator; its errors depend only on the truth and the random seed, never on the fusion.
+// with slightly wider shapes than the fusion's own): ROS-free and data-free, lighter than
+// the rig simulator (sim/); its errors depend only on the truth and the seed, never the fusion.
 #pragma once
 
 #include <random>

@@ -6,18 +6,15 @@
 #include <functional>
 #include <string>
 
+#include "skeleton_fusion/sim/simulation_spec.h"
+
 namespace skeleton_fusion {
 
 struct SimulationBagOptions {
-  std::string rig_file;
-  std::string errors_file;
-  std::string motion = "builtin:demo";  // FILE.bvh or builtin:NAME
+  sim::SimulationSpec simulation;  // depth_images: also write <sensor>/depth/image_raw
   std::string output;
-  unsigned seed = 1;
-  double duration = 0.0;     // s; 0 = the whole motion
-  double mocap_rate = 120.0; // Hz of /mocap/skeletons
-  bool depth = false;
-  bool compress = true;      // LZ4 chunks
+  double mocap_rate = 120.0;       // Hz of /mocap/skeletons
+  bool compress = true;            // LZ4 chunks
 };
 
 struct SimulationBagSummary {

@@ -4,6 +4,7 @@
 //   ~errors       (string) NiTE error model file         config/nite_error_model.yaml
 //   ~motion       (string) FILE.bvh or builtin:NAME      builtin:demo
 //   ~seed         (int)    random seed                   1
+//   ~rate         (double) Hz of every sensor; 0 = the rig file's   0
 //   ~depth        (bool)   publish <sensor>/depth/image_raw  false
 //   ~mocap_rate   (double) Hz of /mocap/skeletons        120
 //   ~loop         (bool)   start again when the motion ends  true
@@ -19,7 +20,7 @@
 #include <memory>
 #include <string>
 
-#include "skeleton_fusion/sim/rig_simulator.h"
+#include "skeleton_fusion/sim/simulation_spec.h"
 
 namespace skeleton_fusion {
 
@@ -37,15 +38,12 @@ class SimulatorRos {
   void tick(const ros::SteadyTimerEvent&);
 
   ros::NodeHandle nh_, pnh_;
-  std::string rig_file_, errors_file_, motion_spec_;
+  sim::SimulationSpec spec_;
   int seed_ = 1;
-  bool depth_ = false;
   bool loop_ = true;
   double mocap_rate_ = 120.0;
 
-  sim::RigConfig rig_;
-  sim::NiteErrorParams errors_;
-  sim::Motion motion_;
+  sim::RigConfig rig_;  // of the first lap: the publishers are made for its sensors
   std::unique_ptr<sim::RigSimulator> simulator_;
   std::vector<SensorPublishers> publishers_;
   ros::Publisher mocap_publisher_;

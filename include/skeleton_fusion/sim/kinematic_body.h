@@ -44,7 +44,8 @@ struct BodyProportions {
   double hip_width;            // between the two hip joints
 
   static constexpr double kDefaultHeight = 1.75;  // m
-  explicit BodyProportions(double height = kDefaultHeight);
+  BodyProportions() : BodyProportions(kDefaultHeight) {}
+  explicit BodyProportions(double height);
 
   double height() const;              // floor to vertex, standing straight
   double legLength() const { return thigh + shank; }

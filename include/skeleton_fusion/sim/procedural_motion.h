@@ -22,8 +22,9 @@
 //                  bent, and straightens up (default 8 s).
 //   random_poses   random poses within joint limits, one every ~2 s, each reached and left at
 //                  rest, the feet planted (default 12 s; reproducible for a given `seed`).
-//   demo           walk_circle (one lap), then a 450 deg turn on the spot (ending facing the
-//                  origin), 2 squats and arms, each beginning where the previous ended
+//   demo           walk_circle (one lap), then a 630 deg turn on the spot (ending facing +x,
+//                  the rigs' frontal sensor), 2 squats and arms, each beginning where the
+//                  previous ended
 //                  (default 38.8 s; see demoSegments()).
 //
 // Frames: the duration is rounded to whole frame periods, N = round(duration x rate); the motion
