@@ -66,7 +66,8 @@ add_library(skeleton_fusion_ros
   src/ros/simulation_messages.cpp
   src/ros/skeleton_markers.cpp
   src/ros/simulation_bag.cpp
-  src/ros/simulator_ros.cpp)
+  src/ros/simulator_ros.cpp
+  src/ros/fusion_ros.cpp)
 target_compile_definitions(skeleton_fusion_ros PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(skeleton_fusion_ros PUBLIC include)
@@ -75,10 +76,14 @@ target_link_libraries(skeleton_fusion_ros skeleton_fusion_core skeleton_fusion_s
   ${catkin_LIBRARIES})
 
 # --- Nodelets (ten lines each) and node wrappers ----------------------------------------------
-add_library(skeleton_fusion_nodelets src/nodelets/simulator_nodelet.cpp)
+add_library(skeleton_fusion_nodelets
+  src/nodelets/simulator_nodelet.cpp
+  src/nodelets/fusion_nodelet.cpp)
 target_link_libraries(skeleton_fusion_nodelets skeleton_fusion_ros)
 add_executable(simulator_node src/nodes/simulator_node.cpp)
 target_link_libraries(simulator_node skeleton_fusion_ros)
+add_executable(fusion_node src/nodes/fusion_node.cpp)
+target_link_libraries(fusion_node skeleton_fusion_ros)
 add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- Executables -----------------------------------------------------------------------------
@@ -100,7 +105,7 @@ else()
 endif()
 
 install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_ros
-  skeleton_fusion_nodelets simulator_node simulate_rig fusion_demo
+  skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -115,7 +120,7 @@ if(CATKIN_ENABLE_TESTING)
       test_skeleton_model test_pinhole_camera test_binary_mask test_silhouette_renderer
       test_observation_model test_dynamic_model test_joint_kalman_filter
       test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
-      test_joint_error_stats test_synthetic_scene)
+      test_joint_error_stats test_synthetic_scene test_frame_grouper)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_core gtest_main)
   endforeach()
@@ -143,4 +148,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_simulator_graph ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(test_simulator_graph PRIVATE include)
   target_include_directories(test_simulator_graph SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_rostest_gtest(test_fusion_graph test/ros/fusion_graph.test test/ros/test_fusion_graph.cpp)
+  target_link_libraries(test_fusion_graph skeleton_fusion_ros gtest)
+  add_rostest(test/ros/fusion_missing_sensor.test DEPENDENCIES test_fusion_graph)
+  add_rostest(test/ros/fusion_one_sensor.test DEPENDENCIES test_fusion_graph)
+  add_rostest(test/ros/fusion_ten_sensors.test DEPENDENCIES test_fusion_graph)
 endif()

@@ -4,4 +4,9 @@
     <description>The simulated multi-Xtion rig, live: per-sensor skeletons, user masks,
       camera_info, static TF and MoCap ground truth.</description>
   </class>
+  <class name="skeleton_fusion/FusionNodelet" type="skeleton_fusion::FusionNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Time-synchronised fusion of N depth sensors' skeletons and user masks
+      (Kalman filters and a Viterbi smoother): fused skeletons, TF frames and markers.</description>
+  </class>
 </library>

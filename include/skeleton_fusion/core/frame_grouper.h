@@ -1,0 +1,361 @@
+// Groups the frames of N free-running sensors (1 to 16, each about 30 Hz, own phase and clock
+// offset) that belong to the same instant, so that each group is fused once. message_filters
+// synchronizers take 2..9 fixed inputs; this takes any count known at start. ROS-free: stamps
+// and arrival times are double seconds, and the caller pairs each sensor's messages first.
+//
+// Grouping. A group's frames lie within sync_window of its earliest stamp (the group's stamp),
+// so phases plus clock offsets up to the window are tolerated. A frame joins the open group it
+// fits whose other frames' mean stamp is nearest, otherwise it opens a group. One frame per
+// sensor per group: when its sensor already has a frame there (a sensor faster than the
+// others), the one nearer the mean stamp of the group's other sensors is kept (in a group of
+// that sensor alone, the one held). The loser, if the older of the two, is dropped
+// (replaced_duplicates); if newer it is placed again, outside that group, since it may be the
+// next instant's. A faster sensor's in-between frame that arrives before any frame it could
+// pair with therefore comes out as a partial group of that sensor alone.
+//
+// Emission, in strictly increasing stamp order: the oldest open group goes out when it is
+// complete (every sensor not gone has a frame in it), when max_wait has passed since its first
+// frame arrived, or when a newer group is complete (each sensor sends its frames in stamp
+// order, so nothing more can come for the older one). A sensor is gone once no frame of it has
+// arrived for gone_after (never-seen sensors count from the first call); from its next frame
+// on it is waited for again. A frame is late (dropped, counted) when its stamp is not after
+// the newest emitted group's, or when it fits no open group and lies within sync_window after
+// that stamp (it belonged to that group). A stamp older than the newest seen by more than
+// max_jump_back (a bag looping) clears everything, then is grouped afresh.
+//
+// Not thread-safe, no threads inside: the caller serialises add(), poll() and reset(). Call
+// poll() after each add() and on a timer, so that partial groups go out after max_wait.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace skeleton_fusion::core {
+
+struct FrameGrouperParams {
+  double sync_window = 1.0 / 60.0;  // s; half a 30 Hz period
+  double max_wait = 0.05;      // s of arrival clock after a group's first frame, then sent partial
+  double gone_after = 1.0;     // s of arrival clock; a sensor silent this long is not waited for
+  double max_jump_back = 1.0;  // s; a stamp older than the newest seen by more resets
+  size_t max_pending = 8;      // open groups at most, the oldest sent beyond (bounded memory)
+
+  // Empty when usable, else what is wrong, naming the value.
+  std::string validationError() const {
+    std::ostringstream error;
+    if (!(sync_window > 0.0) || !std::isfinite(sync_window)) {
+      error << "sync_window " << sync_window << " s must be positive";
+    } else if (!(max_wait >= 0.0) || !std::isfinite(max_wait)) {
+      error << "max_wait " << max_wait << " s must not be negative";
+    } else if (!(gone_after > 0.0) || !std::isfinite(gone_after)) {
+      error << "gone_after " << gone_after << " s must be positive";
+    } else if (!(max_jump_back > 0.0) || !std::isfinite(max_jump_back)) {
+      error << "max_jump_back " << max_jump_back << " s must be positive";
+    } else if (max_pending < 1) {
+      error << "max_pending " << max_pending << " must be at least 1";
+    }
+    return error.str();
+  }
+};
+
+struct FrameGrouperStats {
+  long complete_groups = 0;       // emitted with every sensor not gone
+  long partial_groups = 0;        // emitted without some sensor not gone
+  long late_frames = 0;           // their group was already emitted
+  long replaced_duplicates = 0;   // a second frame of a sensor for one group, the worse dropped
+  long resets = 0;                // stamps jumped back by more than max_jump_back
+  long dropped_invalid = 0;       // non-finite stamp or arrival, or sensor index out of range
+  long dropped_unpolled = 0;      // emitted, but beyond max_pending left uncollected by poll()
+};
+
+template <typename Frame>  // moved, never copied: move-only types are fine
+class FrameGrouper {
+ public:
+  using Params = FrameGrouperParams;
+  using Stats = FrameGrouperStats;
+
+  struct Group {
+    double stamp = 0.0;  // earliest member stamp; strictly increasing from group to group
+    std::vector<std::pair<int, Frame>> members;  // (sensor index, frame), sorted by sensor
+    bool complete = false;  // every sensor not gone (when the group was decided) is a member
+  };
+
+  // Throws std::invalid_argument naming the bad value.
+  FrameGrouper(int sensor_count, const Params& params)
+      : sensor_count_(sensor_count), params_(params) {
+    if (sensor_count < 1) {
+      throw std::invalid_argument("FrameGrouper: sensor_count " + std::to_string(sensor_count) +
+                                  " must be at least 1");
+    }
+    const std::string error = params.validationError();
+    if (!error.empty()) throw std::invalid_argument("FrameGrouper: " + error);
+    sensors_.resize(sensor_count);
+  }
+
+  // Adds one sensor's frame with its capture stamp; `arrival` is when it arrived, on the clock
+  // of poll()'s `now`. Never throws for bad input: it is dropped and counted.
+  void add(int sensor, double stamp, Frame frame, double arrival) {
+    if (sensor < 0 || sensor >= sensor_count_ || !std::isfinite(stamp) ||
+        !std::isfinite(arrival)) {
+      ++stats_.dropped_invalid;
+      return;
+    }
+    if (has_newest_stamp_ && stamp < newest_stamp_ - params_.max_jump_back) {
+      clear();
+      ++stats_.resets;
+    }
+    startClock(arrival);
+    sensors_[sensor].seen = true;
+    sensors_[sensor].last_arrival = arrival;
+    newest_stamp_ = has_newest_stamp_ ? std::max(newest_stamp_, stamp) : stamp;
+    has_newest_stamp_ = true;
+    size_t unpolled = ready_.size();  // emitted before this call and not collected since
+    place(sensor, stamp, std::move(frame), arrival, kNoGroup);
+    for (; unpolled > 0 && ready_.size() > params_.max_pending; --unpolled) {
+      ready_.pop_front();  // nobody polls: keep memory bounded
+      ++stats_.dropped_unpolled;
+    }
+  }
+
+  // The groups ready at `now`, oldest stamp first.
+  std::vector<Group> poll(double now) {
+    std::vector<Group> groups(std::make_move_iterator(ready_.begin()),
+                              std::make_move_iterator(ready_.end()));
+    ready_.clear();
+    if (std::isfinite(now)) {
+      startClock(now);
+      while (!open_.empty() && frontIsDecided(now)) groups.push_back(emitFront(now));
+    }
+    return groups;
+  }
+
+  const Stats& stats() const { return stats_; }
+  // Forgets every frame, sensor and group not yet polled (as at construction); keeps the stats.
+  void reset() { clear(); }
+
+  int sensorCount() const { return sensor_count_; }
+  const Params& params() const { return params_; }
+  size_t openGroups() const { return open_.size(); }
+  size_t readyGroups() const { return ready_.size(); }
+  bool isGone(int sensor, double now) const {
+    if (!clock_started_ || sensor < 0 || sensor >= sensor_count_) return false;
+    const SensorState& state = sensors_[sensor];
+    return now - (state.seen ? state.last_arrival : clock_start_) > params_.gone_after;
+  }
+
+ private:
+  static constexpr long kNoGroup = -1;
+
+  struct SensorState {
+    bool seen = false;
+    double last_arrival = 0.0;
+  };
+  struct Member {
+    int sensor;
+    double stamp;
+    Frame frame;
+  };
+  struct OpenGroup {
+    long id;
+    double opened_at;  // arrival of its first frame
+    std::vector<Member> members;
+    double earliest() const {
+      double stamp = members.front().stamp;
+      for (const Member& member : members) stamp = std::min(stamp, member.stamp);
+      return stamp;
+    }
+    const Member* memberOf(int sensor) const {
+      for (const Member& member : members) {
+        if (member.sensor == sensor) return &member;
+      }
+      return nullptr;
+    }
+    Member* memberOf(int sensor) {
+      return const_cast<Member*>(static_cast<const OpenGroup*>(this)->memberOf(sensor));
+    }
+  };
+
+  void clear() {
+    open_.clear();
+    ready_.clear();
+    sensors_.assign(sensor_count_, SensorState());
+    clock_started_ = false;
+    has_newest_stamp_ = false;
+    has_emitted_ = false;
+  }
+
+  void startClock(double time) {
+    if (clock_started_) return;
+    clock_started_ = true;
+    clock_start_ = time;
+  }
+
+  // Whether `stamp` of `sensor` may go into `group` (that sensor's own frame set aside), and
+  // how far it is from the stamps it would be grouped with.
+  bool fits(const OpenGroup& group, int sensor, double stamp, double* distance) const {
+    double low = stamp, high = stamp, sum = 0.0;
+    int others = 0;
+    for (const Member& member : group.members) {
+      if (member.sensor == sensor) continue;
+      low = std::min(low, member.stamp);
+      high = std::max(high, member.stamp);
+      sum += member.stamp;
+      ++others;
+    }
+    if (others == 0) {  // a group of this sensor alone: compare with its frame
+      *distance = std::abs(stamp - group.members.front().stamp);
+      return *distance <= params_.sync_window;
+    }
+    *distance = std::abs(stamp - sum / others);
+    return high - low <= params_.sync_window;
+  }
+
+  // `excluded`: the group a newer duplicate lost in, not to be tried again.
+  void place(int sensor, double stamp, Frame frame, double arrival, long excluded) {
+    if (has_emitted_ && stamp <= last_emitted_stamp_) {  // never emitted out of order
+      ++stats_.late_frames;
+      return;
+    }
+    OpenGroup* best = nullptr;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (OpenGroup& group : open_) {
+      double distance = 0.0;
+      if (group.id != excluded && fits(group, sensor, stamp, &distance) &&
+          distance < best_distance) {
+        best = &group;
+        best_distance = distance;
+      }
+    }
+    if (best == nullptr) {
+      if (has_emitted_ && stamp <= last_emitted_stamp_ + params_.sync_window) {
+        ++stats_.late_frames;  // it belonged to the group already emitted
+        return;
+      }
+      OpenGroup group{next_id_++, arrival, {}};
+      group.members.push_back(Member{sensor, stamp, std::move(frame)});
+      open_.push_back(std::move(group));
+      sortOpen();
+      while (open_.size() > params_.max_pending) {  // bounded under a flood
+        ready_.push_back(emitFront(arrival));
+      }
+      return;
+    }
+    Member* held = best->memberOf(sensor);
+    if (held == nullptr) {
+      best->members.push_back(Member{sensor, stamp, std::move(frame)});
+      sortOpen();
+      return;
+    }
+    double held_distance = 0.0;  // of the held frame to the others' mean
+    fits(*best, sensor, held->stamp, &held_distance);
+    const bool swapped = best_distance < held_distance;
+    if (swapped) {  // the new frame is the better match
+      std::swap(held->stamp, stamp);
+      std::swap(held->frame, frame);
+    }
+    // (stamp, frame) is now the loser.
+    const bool loser_is_newer = stamp > held->stamp;
+    const long lost_in = best->id;
+    if (swapped) mergeInto(lost_in);  // invalidates best and held
+    sortOpen();
+    if (loser_is_newer && excluded == kNoGroup) {
+      place(sensor, stamp, std::move(frame), arrival, lost_in);
+    } else {
+      ++stats_.replaced_duplicates;
+    }
+  }
+
+  // A replaced frame may have kept other frames out of its group (their span with it was too
+  // wide): the open groups that now fit it whole, with no sensor in both, join it.
+  void mergeInto(long id) {
+    for (bool merged = true; merged;) {
+      merged = false;
+      auto target = std::find_if(open_.begin(), open_.end(),
+                                 [id](const OpenGroup& group) { return group.id == id; });
+      for (auto other = open_.begin(); other != open_.end() && !merged; ++other) {
+        if (other == target || !canMerge(*target, *other)) continue;
+        target->opened_at = std::min(target->opened_at, other->opened_at);
+        for (Member& member : other->members) target->members.push_back(std::move(member));
+        open_.erase(other);
+        merged = true;
+      }
+    }
+  }
+
+  bool canMerge(const OpenGroup& a, const OpenGroup& b) const {
+    double low = a.earliest(), high = low;
+    for (const OpenGroup* group : {&a, &b}) {
+      for (const Member& member : group->members) {
+        if (group == &b && a.memberOf(member.sensor) != nullptr) return false;
+        low = std::min(low, member.stamp);
+        high = std::max(high, member.stamp);
+      }
+    }
+    return high - low <= params_.sync_window;
+  }
+
+  void sortOpen() {
+    std::stable_sort(open_.begin(), open_.end(), [](const OpenGroup& a, const OpenGroup& b) {
+      return a.earliest() < b.earliest();
+    });
+  }
+
+  // Gone sensors are judged at most max_wait after the group opened, so that a late poll()
+  // sees the group as a prompt one would have.
+  bool isComplete(const OpenGroup& group, double now) const {
+    const double at = std::min(now, group.opened_at + params_.max_wait);
+    for (int sensor = 0; sensor < sensor_count_; ++sensor) {
+      if (!isGone(sensor, at) && group.memberOf(sensor) == nullptr) return false;
+    }
+    return true;
+  }
+
+  bool frontIsDecided(double now) const {
+    if (isComplete(open_.front(), now)) return true;
+    if (now - open_.front().opened_at >= params_.max_wait) return true;
+    for (size_t k = 1; k < open_.size(); ++k) {
+      if (isComplete(open_[k], now)) return true;
+    }
+    return false;
+  }
+
+  Group emitFront(double now) {
+    OpenGroup& open = open_.front();
+    Group group;
+    group.stamp = open.earliest();
+    group.complete = isComplete(open, now);
+    std::sort(open.members.begin(), open.members.end(),
+              [](const Member& a, const Member& b) { return a.sensor < b.sensor; });
+    group.members.reserve(open.members.size());
+    for (Member& member : open.members) group.members.emplace_back(member.sensor,
+                                                                   std::move(member.frame));
+    ++(group.complete ? stats_.complete_groups : stats_.partial_groups);
+    has_emitted_ = true;
+    last_emitted_stamp_ = group.stamp;
+    open_.erase(open_.begin());
+    return group;
+  }
+
+  int sensor_count_;
+  Params params_;
+  Stats stats_;
+  std::vector<SensorState> sensors_;
+  std::vector<OpenGroup> open_;  // sorted by earliest stamp, all after last_emitted_stamp_
+  std::deque<Group> ready_;      // emitted by add() (overflow), awaiting poll(); bounded too
+  long next_id_ = 0;
+  bool clock_started_ = false;
+  double clock_start_ = 0.0;  // arrival clock at the first call: never-seen sensors count from it
+  bool has_newest_stamp_ = false;
+  double newest_stamp_ = 0.0;
+  bool has_emitted_ = false;
+  double last_emitted_stamp_ = 0.0;
+};
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,29 @@
+<launch>
+  <!-- The fusion nodelet: groups the sensors' captures by stamp, fuses them, and publishes
+       fusion/skeletons, fusion/skeletons_smoothed, fusion/markers and TF frames
+       <tf_prefix><joint>_<track id>. -->
+  <arg name="sensors" default="[xtion1, xtion2, xtion3]"
+       doc="sensor namespaces (YAML list), 1 to 16; each publishes skeletons, user_mask, camera_info"/>
+  <arg name="params" default="$(find skeleton_fusion)/config/fusion.yaml"
+       doc="fusion parameters (method, window, lag, mu, sigma, gate, ...)"/>
+  <arg name="world_frame" default="world" doc="frame of the fused output"/>
+  <arg name="tf_prefix" default="fused/" doc="prefix of the per-joint TF frames"/>
+  <arg name="sync_window" default="0.0167" doc="s: captures of one instant lie within this (half a frame at 30 Hz)"/>
+  <arg name="max_wait" default="0.05" doc="s: a group is fused at most this long after its first capture arrived"/>
+  <arg name="manager" default="" doc="nodelet manager to load into; empty: a manager of its own"/>
+
+  <arg name="own_manager" value="$(eval manager == '')"/>
+  <arg name="manager_name" value="$(eval 'fusion_manager' if manager == '' else manager)"/>
+  <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="fusion_manager"
+        args="manager" output="screen"/>
+
+  <node pkg="nodelet" type="nodelet" name="fusion" output="screen"
+        args="load skeleton_fusion/FusionNodelet $(arg manager_name)">
+    <rosparam command="load" file="$(arg params)"/>
+    <rosparam param="sensors" subst_value="true">$(arg sensors)</rosparam>
+    <param name="world_frame" value="$(arg world_frame)"/>
+    <param name="tf_prefix" value="$(arg tf_prefix)"/>
+    <param name="sync_window" value="$(arg sync_window)"/>
+    <param name="max_wait" value="$(arg max_wait)"/>
+  </node>
+</launch>

@@ -1,0 +1,96 @@
+// rostest: the fusion nodelet fed by the simulated rig publishes fused skeletons at the
+// sensors' rate, close to the ground truth, with TF frames per joint. Private parameters:
+//   ~duration (s, 6), ~min_rate (Hz, 25), ~max_mpjpe (m), ~track_frame (fused/torso_1)
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <deque>
+#include <mutex>
+
+#include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/ros/conversions.h"
+
+namespace sf = skeleton_fusion;
+
+TEST(FusionGraph, FusedSkeletonsFollowTheGroundTruthAtTheSensorRate) {
+  ros::NodeHandle nh, pnh("~");
+  double duration = 6.0, min_rate = 25.0, max_mpjpe = 0.1;
+  std::string track_frame = "fused/torso_1";
+  pnh.param("duration", duration, duration);
+  pnh.param("min_rate", min_rate, min_rate);
+  pnh.param("max_mpjpe", max_mpjpe, max_mpjpe);
+  pnh.param("track_frame", track_frame, track_frame);
+
+  std::mutex mutex;
+  std::vector<sf::SkeletonArray::ConstPtr> fused;
+  std::deque<sf::SkeletonArray::ConstPtr> truth;
+  auto fused_sub = nh.subscribe<sf::SkeletonArray>("fusion/skeletons", 100,
+      [&](const sf::SkeletonArray::ConstPtr& message) {
+        std::lock_guard<std::mutex> lock(mutex);
+        fused.push_back(message);
+      });
+  auto truth_sub = nh.subscribe<sf::SkeletonArray>("/mocap/skeletons", 1000,
+      [&](const sf::SkeletonArray::ConstPtr& message) {
+        std::lock_guard<std::mutex> lock(mutex);
+        truth.push_back(message);
+      });
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  // Wait for the first fused skeleton (the graph starts up), then record for `duration`.
+  const ros::WallTime start = ros::WallTime::now();
+  while (ros::WallTime::now() - start < ros::WallDuration(30.0)) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!fused.empty()) break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_FALSE(fused.empty()) << "no fused skeleton within 30 s";
+    fused.clear();
+  }
+  ros::WallDuration(duration).sleep();
+  spinner.stop();
+
+  std::lock_guard<std::mutex> lock(mutex);
+  const double rate = fused.size() / duration;
+  EXPECT_GT(rate, min_rate) << fused.size() << " fused skeletons in " << duration << " s";
+  // Error of each fused skeleton against the truth interpolated at its stamp.
+  double error_sum = 0.0;
+  int count = 0;
+  for (const auto& message : fused) {
+    ASSERT_EQ(message->header.frame_id, "world");
+    ASSERT_EQ(message->skeletons.size(), 1u);
+    for (size_t i = 1; i < truth.size(); ++i) {
+      const ros::Time a = truth[i - 1]->header.stamp, b = truth[i]->header.stamp;
+      if (!(a <= message->header.stamp && message->header.stamp <= b)) continue;
+      const double w = (b - a).toSec() > 0.0 ? (message->header.stamp - a).toSec() / (b - a).toSec() : 0.0;
+      const sf::core::Skeleton ta = sf::fromMsg(truth[i - 1]->skeletons[0]);
+      const sf::core::Skeleton tb = sf::fromMsg(truth[i]->skeletons[0]);
+      const sf::core::Skeleton estimate = sf::fromMsg(message->skeletons[0]);
+      for (int joint = 0; joint < sf::core::kJointCount; ++joint) {
+        const Eigen::Vector3d expected = (1.0 - w) * ta.positions[joint] + w * tb.positions[joint];
+        error_sum += (estimate.positions[joint] - expected).norm();
+        ++count;
+      }
+      break;
+    }
+  }
+  ASSERT_GT(count, 15 * 0.5 * fused.size()) << "too few fused skeletons matched to the truth";
+  const double mpjpe = error_sum / count;
+  EXPECT_LT(mpjpe, max_mpjpe) << "MPJPE " << mpjpe << " m";
+  ROS_INFO("fusion graph: %.1f Hz, MPJPE %.1f mm over %d joints", rate, 1e3 * mpjpe, count);
+  EXPECT_TRUE(buffer.canTransform("world", track_frame, ros::Time(0)))
+      << "no TF frame " << track_frame;
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_fusion_graph");
+  return RUN_ALL_TESTS();
+}
