@@ -67,6 +67,8 @@ add_library(skeleton_fusion_ros
   src/ros/skeleton_markers.cpp
   src/ros/simulation_bag.cpp
   src/ros/simulator_ros.cpp
+  src/ros/fusion_params_io.cpp
+  src/ros/bag_fusion.cpp
   src/ros/fusion_ros.cpp)
 target_compile_definitions(skeleton_fusion_ros PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -91,6 +93,10 @@ add_executable(fusion_demo src/tools/fusion_demo.cpp)
 target_link_libraries(fusion_demo skeleton_fusion_sim)
 target_compile_definitions(fusion_demo PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_executable(fuse_bag src/tools/fuse_bag.cpp)
+target_link_libraries(fuse_bag skeleton_fusion_ros)
+target_compile_definitions(fuse_bag PRIVATE
+  SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(simulate_rig src/tools/simulate_rig.cpp)
 target_link_libraries(simulate_rig skeleton_fusion_ros)
 target_compile_definitions(simulate_rig PRIVATE
@@ -105,7 +111,7 @@ else()
 endif()
 
 install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_ros
-  skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fusion_demo
+  skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fuse_bag fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -138,6 +144,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_simulation_bag test/ros/test_simulation_bag.cpp)
   target_link_libraries(test_simulation_bag skeleton_fusion_ros gtest_main)
   target_compile_definitions(test_simulation_bag PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  catkin_add_gtest(test_bag_fusion test/ros/test_bag_fusion.cpp)
+  target_link_libraries(test_bag_fusion skeleton_fusion_ros gtest_main)
+  target_compile_definitions(test_bag_fusion PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   # Graph tests (rostest: a master of their own).

@@ -71,4 +71,24 @@ Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg) {
   return transform;
 }
 
+core::SensorInput sensorInputFromMessages(const SkeletonArray& skeletons,
+                                          const sensor_msgs::Image& user_mask,
+                                          const sensor_msgs::CameraInfo& camera_info,
+                                          const Eigen::Isometry3d& sensor_to_world,
+                                          uint16_t* user_id) {
+  core::SensorInput input;
+  const core::CameraIntrinsics intrinsics =
+      intrinsicsFromCameraInfo(camera_info).scaledTo(user_mask.width, user_mask.height);
+  input.camera = core::PinholeCamera(intrinsics, sensor_to_world.inverse());
+  // One person for now: the first skeleton NiTE gives.
+  if (!skeletons.skeletons.empty()) {
+    const Skeleton& person = skeletons.skeletons.front();
+    input.has_skeleton = true;
+    input.skeleton = core::transformed(fromMsg(person), sensor_to_world);
+    *user_id = person.user_id;
+  }
+  if (*user_id != 0) input.mask = maskFromLabelImage(user_mask, static_cast<uint8_t>(*user_id));
+  return input;
+}
+
 }  // namespace skeleton_fusion

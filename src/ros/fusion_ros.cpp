@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "skeleton_fusion/ros/conversions.h"
+#include "skeleton_fusion/ros/fusion_params_io.h"
 #include "skeleton_fusion/ros/skeleton_markers.h"
 
 namespace skeleton_fusion {
@@ -14,70 +15,15 @@ namespace skeleton_fusion {
 namespace {
 
 double number(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
+  // roscpp reads an int parameter as a double (and a double as a rounded int: never that way).
   double value = fallback;
   if (pnh.hasParam(key) && !pnh.getParam(key, value)) {
-    int integer = 0;
-    if (!pnh.getParam(key, integer)) {
-      throw std::invalid_argument("parameter ~" + key + " must be a number");
-    }
-    value = integer;
-  }
-  return value;
-}
-
-int integer(const ros::NodeHandle& pnh, const std::string& key, int fallback) {
-  int value = fallback;
-  if (pnh.hasParam(key) && !pnh.getParam(key, value)) {
-    throw std::invalid_argument("parameter ~" + key + " must be an integer");
+    throw std::invalid_argument("parameter ~" + key + " must be a number");
   }
   return value;
 }
 
 }  // namespace
-
-core::FusionParams loadFusionParams(const ros::NodeHandle& pnh) {
-  core::FusionParams params;
-  std::string method = core::fusionMethodName(params.method);
-  pnh.param<std::string>("method", method, method);
-  params.method = core::parseFusionMethod(method);
-  params.window = integer(pnh, "window", params.window);
-  params.lag = integer(pnh, "lag", params.lag);
-  params.observation.mu = number(pnh, "mu", params.observation.mu);
-  params.observation.sigma = number(pnh, "sigma", params.observation.sigma);
-  params.sigma_scale = number(pnh, "sigma_scale", params.sigma_scale);
-  params.dynamic_noise_floor = number(pnh, "dynamic_noise_floor", params.dynamic_noise_floor);
-  params.sensor_jitter_at_2m = number(pnh, "sensor_jitter_at_2m", params.sensor_jitter_at_2m);
-  params.render_width = integer(pnh, "render_width", params.render_width);
-  params.max_gap = number(pnh, "max_gap", params.max_gap);
-  params.max_jump_back = number(pnh, "max_jump_back", params.max_jump_back);
-  core::KalmanParams& kalman = params.kalman;
-  kalman.reference_step = number(pnh, "kalman/reference_step", kalman.reference_step);
-  kalman.position_process_noise =
-      number(pnh, "kalman/position_process_noise", kalman.position_process_noise);
-  kalman.velocity_process_noise =
-      number(pnh, "kalman/velocity_process_noise", kalman.velocity_process_noise);
-  kalman.measurement_noise = number(pnh, "kalman/measurement_noise", kalman.measurement_noise);
-  kalman.velocity_decay = number(pnh, "kalman/velocity_decay", kalman.velocity_decay);
-  kalman.gate = number(pnh, "kalman/gate", kalman.gate);
-  std::string source = "updated";
-  pnh.param<std::string>("kalman_hypothesis", source, source);
-  if (source != "updated" && source != "predicted") {
-    throw std::invalid_argument("parameter ~kalman_hypothesis is '" + source +
-                                "'; expected updated or predicted");
-  }
-  params.kalman_source = source == "updated" ? core::KalmanHypothesisSource::kUpdated
-                                             : core::KalmanHypothesisSource::kPredicted;
-  if (pnh.hasParam("joint_speed_sigmas")) {
-    std::vector<double> sigmas;
-    if (!pnh.getParam("joint_speed_sigmas", sigmas) || sigmas.size() != core::kJointCount) {
-      throw std::invalid_argument("parameter ~joint_speed_sigmas must be a list of 15 numbers");
-    }
-    std::copy(sigmas.begin(), sigmas.end(), params.joint_speed_sigmas.begin());
-  }
-  const std::string error = params.validationError();
-  if (!error.empty()) throw std::invalid_argument(error);
-  return params;
-}
 
 FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   pnh_.param("sensors", sensor_names_, std::vector<std::string>{"xtion1", "xtion2", "xtion3"});
@@ -126,6 +72,8 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
 }
 
 FusionRos::~FusionRos() {
+  // Unsubscribe first, so that no capture reaches the grouper while the worker stops.
+  subscriptions_.clear();
   stopping_ = true;
   wake_.notify_all();
   if (worker_.joinable()) worker_.join();
@@ -135,30 +83,17 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
                           const sensor_msgs::Image::ConstPtr& mask,
                           const sensor_msgs::CameraInfo::ConstPtr& info) {
   SensorSubscription& sub = subscriptions_[sensor];
+  const ros::Time stamp = skeletons->header.stamp;
   SensorFrame frame;
-  frame.stamp = skeletons->header.stamp;
-  frame.frame_id = skeletons->header.frame_id;
   try {
     geometry_msgs::TransformStamped to_world =
-        tf_buffer_.lookupTransform(world_frame_, skeletons->header.frame_id, frame.stamp);
-    const Eigen::Isometry3d sensor_to_world = fromMsg(to_world.transform);
-    const core::CameraIntrinsics intrinsics =
-        intrinsicsFromCameraInfo(*info).scaledTo(mask->width, mask->height);
-    frame.input.camera = core::PinholeCamera(intrinsics, sensor_to_world.inverse());
-    // One person for now: the first skeleton NiTE gives.
-    if (!skeletons->skeletons.empty()) {
-      const Skeleton& person = skeletons->skeletons.front();
-      frame.input.has_skeleton = true;
-      frame.input.skeleton = core::transformed(fromMsg(person), sensor_to_world);
-      sub.last_user_id = person.user_id;
-    }
-    if (sub.last_user_id != 0) {
-      frame.input.mask = maskFromLabelImage(*mask, static_cast<uint8_t>(sub.last_user_id));
-    }
+        tf_buffer_.lookupTransform(world_frame_, skeletons->header.frame_id, stamp);
+    frame = sensorInputFromMessages(*skeletons, *mask, *info, fromMsg(to_world.transform),
+                                    &sub.last_user_id);
   } catch (const tf2::TransformException& error) {
     ROS_WARN_THROTTLE(5.0, "fusion: no transform from %s to %s at %.3f (%s); sensor %s skipped",
                       skeletons->header.frame_id.c_str(), world_frame_.c_str(),
-                      frame.stamp.toSec(), error.what(), sub.name.c_str());
+                      stamp.toSec(), error.what(), sub.name.c_str());
     return;
   } catch (const std::invalid_argument& error) {
     ROS_WARN_THROTTLE(5.0, "fusion: sensor %s: %s; capture dropped", sub.name.c_str(), error.what());
@@ -166,7 +101,7 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    grouper_->add(sensor, frame.stamp.toSec(), std::move(frame), ros::Time::now().toSec());
+    grouper_->add(sensor, stamp.toSec(), std::move(frame), ros::Time::now().toSec());
   }
   wake_.notify_one();
 }
@@ -185,7 +120,7 @@ void FusionRos::work() {
 
 void FusionRos::fuse(const core::FrameGrouper<SensorFrame>::Group& group) {
   std::vector<core::SensorInput> inputs(sensor_names_.size());
-  for (const auto& member : group.members) inputs[member.first] = member.second.input;
+  for (const auto& member : group.members) inputs[member.first] = member.second;
   const core::FusionOutput output = engine_->process(group.stamp, inputs);
   for (const std::string& warning : output.warnings) {
     ROS_WARN_THROTTLE(5.0, "fusion: %s", warning.c_str());
@@ -226,8 +161,8 @@ void FusionRos::fuse(const core::FrameGrouper<SensorFrame>::Group& group) {
                           colour(0.1f, 1.0f, 0.3f), 0.2, &markers);
     if (publish_sensor_markers_) {
       for (const auto& member : group.members) {
-        if (!member.second.input.has_skeleton) continue;
-        appendSkeletonMarkers(member.second.input.skeleton, fused.header,
+        if (!member.second.has_skeleton) continue;
+        appendSkeletonMarkers(member.second.skeleton, fused.header,
                               sensor_names_[member.first], 0, colour(0.5f, 0.5f, 0.9f, 0.6f), 0.2,
                               &markers);
       }

@@ -10,7 +10,7 @@
 #include <mutex>
 
 #include "skeleton_fusion/SkeletonArray.h"
-#include "skeleton_fusion/ros/conversions.h"
+#include "truth_error.h"
 
 namespace sf = skeleton_fusion;
 
@@ -60,29 +60,15 @@ TEST(FusionGraph, FusedSkeletonsFollowTheGroundTruthAtTheSensorRate) {
   std::lock_guard<std::mutex> lock(mutex);
   const double rate = fused.size() / duration;
   EXPECT_GT(rate, min_rate) << fused.size() << " fused skeletons in " << duration << " s";
-  // Error of each fused skeleton against the truth interpolated at its stamp.
-  double error_sum = 0.0;
-  int count = 0;
   for (const auto& message : fused) {
     ASSERT_EQ(message->header.frame_id, "world");
     ASSERT_EQ(message->skeletons.size(), 1u);
-    for (size_t i = 1; i < truth.size(); ++i) {
-      const ros::Time a = truth[i - 1]->header.stamp, b = truth[i]->header.stamp;
-      if (!(a <= message->header.stamp && message->header.stamp <= b)) continue;
-      const double w = (b - a).toSec() > 0.0 ? (message->header.stamp - a).toSec() / (b - a).toSec() : 0.0;
-      const sf::core::Skeleton ta = sf::fromMsg(truth[i - 1]->skeletons[0]);
-      const sf::core::Skeleton tb = sf::fromMsg(truth[i]->skeletons[0]);
-      const sf::core::Skeleton estimate = sf::fromMsg(message->skeletons[0]);
-      for (int joint = 0; joint < sf::core::kJointCount; ++joint) {
-        const Eigen::Vector3d expected = (1.0 - w) * ta.positions[joint] + w * tb.positions[joint];
-        error_sum += (estimate.positions[joint] - expected).norm();
-        ++count;
-      }
-      break;
-    }
   }
+  // Error of each fused skeleton against the truth interpolated at its stamp.
+  const sf::test::TruthError error = sf::test::errorAgainstTruth(fused, truth);
+  const int count = error.joints;
   ASSERT_GT(count, 15 * 0.5 * fused.size()) << "too few fused skeletons matched to the truth";
-  const double mpjpe = error_sum / count;
+  const double mpjpe = error.mean;
   EXPECT_LT(mpjpe, max_mpjpe) << "MPJPE " << mpjpe << " m";
   ROS_INFO("fusion graph: %.1f Hz, MPJPE %.1f mm over %d joints", rate, 1e3 * mpjpe, count);
   EXPECT_TRUE(buffer.canTransform("world", track_frame, ros::Time(0)))

@@ -8,6 +8,8 @@
 #include <Eigen/Geometry>
 
 #include "skeleton_fusion/Skeleton.h"
+#include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/core/fusion_engine.h"
 #include "skeleton_fusion/core/binary_mask.h"
 #include "skeleton_fusion/core/pinhole_camera.h"
 #include "skeleton_fusion/core/skeleton_model.h"
@@ -26,5 +28,16 @@ core::CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& i
 core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id);
 
 Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg);
+
+// One sensor's capture (its three messages of one stamp) as the fusion core takes it: the
+// first person's skeleton moved to the world frame, that person's pixels of the user map, the
+// camera (intrinsics from camera_info scaled to the mask, pose from sensor_to_world).
+// `user_id` carries the person's label from capture to capture, for the frames in which NiTE
+// has a mask but no skeleton. Throws std::invalid_argument naming the bad message.
+core::SensorInput sensorInputFromMessages(const SkeletonArray& skeletons,
+                                          const sensor_msgs::Image& user_mask,
+                                          const sensor_msgs::CameraInfo& camera_info,
+                                          const Eigen::Isometry3d& sensor_to_world,
+                                          uint16_t* user_id);
 
 }  // namespace skeleton_fusion

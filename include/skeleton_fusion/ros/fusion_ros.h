@@ -43,22 +43,13 @@
 
 namespace skeleton_fusion {
 
-// The fusion parameters from the parameter server; throws std::invalid_argument naming the
-// parameter when one has the wrong type or value.
-core::FusionParams loadFusionParams(const ros::NodeHandle& pnh);
-
 class FusionRos {
  public:
   FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh);
   ~FusionRos();
 
  private:
-  // One sensor's capture, ready for the core.
-  struct SensorFrame {
-    core::SensorInput input;
-    ros::Time stamp;
-    std::string frame_id;
-  };
+  using SensorFrame = core::SensorInput;  // one sensor's capture, ready for the core
   using Synchronizer =
       message_filters::TimeSynchronizer<SkeletonArray, sensor_msgs::Image, sensor_msgs::CameraInfo>;
   struct SensorSubscription {

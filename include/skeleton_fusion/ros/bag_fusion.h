@@ -1,0 +1,44 @@
+// Offline fusion of a recorded (or simulated) bag, as fast as the machine can: the same
+// per-sensor pairing, grouping by stamp and core engine as the nodelet, with the bag's time as
+// the arrival clock, so that the same bag always gives the same output.
+// The output holds /fusion/skeletons (the main method), /fusion/<method>/skeletons for each
+// extra method, and a copy of the input's /mocap/skeletons, sensor skeletons and /tf_static,
+// so that evaluating the output alone gives every row.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "skeleton_fusion/core/frame_grouper.h"
+#include "skeleton_fusion/core/fusion_engine.h"
+
+namespace skeleton_fusion {
+
+struct BagFusionOptions {
+  std::string input;
+  std::string output;
+  std::vector<std::string> sensors;         // empty: every <name>/skeletons topic of the bag
+  std::string world_frame = "world";
+  core::FusionParams params;                // the main method's; extra methods share the rest
+  std::vector<std::string> extra_methods;   // e.g. kalman0, viterbi_only
+  core::FrameGrouperParams grouping;
+};
+
+struct BagFusionSummary {
+  std::vector<std::string> sensors;
+  long captures = 0;         // paired (skeletons, user_mask, camera_info) of one stamp
+  long unpaired = 0;         // messages whose partners never came
+  long no_transform = 0;     // captures without a transform to the world frame
+  long bad_captures = 0;     // captures refused (bad encoding, camera_info with zeros)
+  long groups = 0;
+  long fused = 0;            // fused skeletons written for the main method
+  double bag_seconds = 0.0;  // span of the input
+};
+
+// progress(done, total) is called now and then with message counts. Throws std::exception
+// subclasses naming the bag, topic or value at fault.
+BagFusionSummary fuseBag(const BagFusionOptions& options,
+                         const std::function<void(long, long)>& progress = nullptr);
+
+}  // namespace skeleton_fusion

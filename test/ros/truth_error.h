@@ -1,0 +1,44 @@
+// Test helper: the mean joint error of estimates against ground truth interpolated at their
+// stamps (the evaluation node of a later issue does this properly, with every metric).
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/ros/conversions.h"
+
+namespace skeleton_fusion::test {
+
+struct TruthError {
+  double mean = 0.0;  // m
+  int joints = 0;     // joints compared
+};
+
+// `truth` in stamp order. Estimates outside the truth's time span are left out.
+template <typename EstimatePtr, typename TruthPtr>
+TruthError errorAgainstTruth(const std::vector<EstimatePtr>& estimates,
+                             const std::deque<TruthPtr>& truth) {
+  TruthError result;
+  double sum = 0.0;
+  size_t next = 1;
+  for (const auto& estimate : estimates) {
+    if (estimate->skeletons.empty()) continue;
+    const ros::Time stamp = estimate->header.stamp;
+    while (next < truth.size() && truth[next]->header.stamp < stamp) ++next;
+    if (next >= truth.size() || truth[next - 1]->header.stamp > stamp) continue;
+    const ros::Time a = truth[next - 1]->header.stamp, b = truth[next]->header.stamp;
+    const double w = (b - a).toSec() > 0.0 ? (stamp - a).toSec() / (b - a).toSec() : 0.0;
+    const core::Skeleton ta = fromMsg(truth[next - 1]->skeletons[0]);
+    const core::Skeleton tb = fromMsg(truth[next]->skeletons[0]);
+    const core::Skeleton fused = fromMsg(estimate->skeletons[0]);
+    for (int joint = 0; joint < core::kJointCount; ++joint) {
+      sum += (fused.positions[joint] - ((1.0 - w) * ta.positions[joint] + w * tb.positions[joint])).norm();
+      ++result.joints;
+    }
+  }
+  if (result.joints > 0) result.mean = sum / result.joints;
+  return result;
+}
+
+}  // namespace skeleton_fusion::test
