@@ -7,6 +7,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <map>
+#include <set>
 #include <mutex>
 
 #include "skeleton_fusion/SkeletonArray.h"
@@ -74,14 +75,15 @@ TEST(SimulatorGraph, PublishesSkeletonsMasksCameraInfoTfAndGroundTruth) {
   EXPECT_EQ(recorder.frames["mocap"], "world");
   EXPECT_GT(recorder.tracked, 30);
   EXPECT_GT(recorder.mask_pixels, 60u * 1000u);
-  // The three topics of one capture carry one stamp.
-  const auto& mask_stamps = recorder.stamps["user_mask"];
-  const auto& info_stamps = recorder.stamps["camera_info"];
-  const size_t common = std::min({skeleton_stamps.size(), mask_stamps.size(), info_stamps.size()});
-  for (size_t i = 0; i + 1 < common; ++i) {
-    EXPECT_EQ(skeleton_stamps[i], mask_stamps[i]) << i;
-    EXPECT_EQ(skeleton_stamps[i], info_stamps[i]) << i;
+  // The three topics of one capture carry one stamp. The subscriptions connect at slightly
+  // different moments, so match stamps, not positions in the streams.
+  const std::set<ros::Time> mask_stamps(recorder.stamps["user_mask"].begin(), recorder.stamps["user_mask"].end());
+  const std::set<ros::Time> info_stamps(recorder.stamps["camera_info"].begin(), recorder.stamps["camera_info"].end());
+  size_t matched = 0;
+  for (const ros::Time& stamp : skeleton_stamps) {
+    matched += mask_stamps.count(stamp) > 0 && info_stamps.count(stamp) > 0 ? 1 : 0;
   }
+  EXPECT_GE(matched, skeleton_stamps.size() - 3) << "skeletons without a mask and camera_info of their stamp";
   EXPECT_GE(recorder.stamps["mocap"].size(), 200u);
   // The sensors' static TF: xtion1 stands 2.5 m along +x at 1.3 m height.
   ASSERT_TRUE(buffer.canTransform("world", "xtion1_depth_optical_frame", ros::Time(0)));
