@@ -151,6 +151,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_bag_fusion PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+  # Every launch file parses and names what it runs (roslaunch-check).
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
+
   # Graph tests (rostest: a master of their own).
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_simulator_graph test/ros/simulator_graph.test

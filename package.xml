@@ -24,6 +24,7 @@
   <depend>rosbag</depend>
   <depend>tf2_msgs</depend>
   <depend>yaml-cpp</depend>
+  <exec_depend>rviz</exec_depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>libopenni2-dev</depend>
@@ -32,6 +33,7 @@
   <exec_depend>message_runtime</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>
 
   <export>
