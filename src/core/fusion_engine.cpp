@@ -275,12 +275,20 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
     sensor.skeleton = completedSkeleton(sensor.skeleton, fallback);
   }
 
+  // A filter starts from a majority of the frame's sensors, not from whichever came first: its
+  // first estimate sets the left/right labelling that full_mirror then keeps, and a lone
+  // sensor seeing the person's back would start it swapped for good.
+  const bool majority_present =
+      !measurements_.empty() && 2 * measurements_.size() >= inputs.size();
+  auto started = [](const SkeletonKalmanFilter& filter) {
+    return filter.estimate().validJointCount() > 0;
+  };
   if (params_.method == FusionMethod::kKalman0) {
-    kalman0_.step(dt, measurements_);
+    if (started(kalman0_) || majority_present) kalman0_.step(dt, measurements_);
     stats_.gate.accepted = kalman0_.gateCounts().accepted;
     stats_.gate.rejected = kalman0_.gateCounts().rejected;
-  } else if (usesKalman1(params_.method)) {
-    if (params_.method == FusionMethod::kFullMirror && kalman1_.estimate().validJointCount() > 0) {
+  } else if (usesKalman1(params_.method) && (started(kalman1_) || majority_present)) {
+    if (params_.method == FusionMethod::kFullMirror && started(kalman1_)) {
       // With mirrored hypotheses the filter, too, takes each sensor skeleton in the left/right
       // labelling of its own prediction, so that a swapped sensor does not drag it across.
       const Skeleton predicted = kalman1_.predictAhead(dt);

@@ -110,6 +110,34 @@ TEST(FusionEngine, MirroredHypothesesRepairASwappedSensor) {
   EXPECT_EQ(swappedOutputs(FusionMethod::kFullMirror), 0);
 }
 
+TEST(FusionEngine, FilterStartsFromAMajorityOfTheSensorsNotALoneOne) {
+  // Three sensors; in the first frame only the one seeing the person swapped has a skeleton.
+  // The filter must wait for a majority, which then starts it in the right labelling.
+  FusionEngine engine(paramsFor(FusionMethod::kFullMirror));
+  int swapped_outputs = 0;
+  static const std::vector<PinholeCamera> cameras = ringOfCameras(3, 3.0, 160, 120);
+  for (int f = 0; f < 40; ++f) {
+    const double t = f / 30.0;
+    const Skeleton truth = walkingSkeleton(t);
+    std::vector<SensorInput> inputs(3);
+    for (int k = 0; k < 3; ++k) {
+      inputs[k].camera = cameras[k];
+      inputs[k].mask = SilhouetteRenderer().renderMask(truth, cameras[k]);
+      inputs[k].has_skeleton = f > 0 || k == 2;
+      inputs[k].skeleton = k == 2 ? mirrored(truth) : truth;
+    }
+    const FusionOutput output = engine.process(t, inputs);
+    ASSERT_TRUE(output.valid);
+    if (f >= 20) {
+      swapped_outputs += meanJointDistance(output.skeleton, mirrored(truth)) <
+                                 meanJointDistance(output.skeleton, truth)
+                             ? 1
+                             : 0;
+    }
+  }
+  EXPECT_EQ(swapped_outputs, 0);
+}
+
 TEST(FusionEngine, BadJointsAndConfidencesAreRepairedAndCounted) {
   FusionEngine engine(paramsFor(FusionMethod::kFull));
   std::vector<SensorInput> inputs = twoSensorFrame(0.0, {0.0, 0.0, 0.0});
