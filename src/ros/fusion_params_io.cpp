@@ -83,15 +83,22 @@ YAML::Node child(const YAML::Node& root, const std::string& key) {
 
 }  // namespace
 
+double numberParam(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
+  // roscpp reads an int parameter as a double, and a double as a rounded int: read doubles.
+  double value = fallback;
+  if (pnh.hasParam(key) && !pnh.getParam(key, value)) {
+    throw std::invalid_argument("parameter ~" + key + " must be a number");
+  }
+  return value;
+}
+
 core::FusionParams loadFusionParams(const ros::NodeHandle& pnh) {
   core::FusionParams params;
   for (const NumberKey& key : numberKeys()) {
     if (!pnh.hasParam(key.key)) continue;
-    // roscpp reads an int parameter as a double and a double as a rounded int: read doubles.
-    double value = 0.0;
-    if (!pnh.getParam(key.key, value) || (key.integer && value != std::floor(value))) {
-      throw std::invalid_argument(std::string("parameter ~") + key.key + " must be " +
-                                  (key.integer ? "an integer" : "a number"));
+    const double value = numberParam(pnh, key.key, 0.0);
+    if (key.integer && value != std::floor(value)) {
+      throw std::invalid_argument(std::string("parameter ~") + key.key + " must be an integer");
     }
     key.set(&params, value);
   }

@@ -12,19 +12,6 @@
 
 namespace skeleton_fusion {
 
-namespace {
-
-double number(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
-  // roscpp reads an int parameter as a double (and a double as a rounded int: never that way).
-  double value = fallback;
-  if (pnh.hasParam(key) && !pnh.getParam(key, value)) {
-    throw std::invalid_argument("parameter ~" + key + " must be a number");
-  }
-  return value;
-}
-
-}  // namespace
-
 FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   pnh_.param("sensors", sensor_names_, std::vector<std::string>{"xtion1", "xtion2", "xtion3"});
   pnh_.param<std::string>("world_frame", world_frame_, "world");
@@ -36,8 +23,8 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
       throw std::invalid_argument("~sensors lists " + std::to_string(sensor_names_.size()) +
                                   " sensors; 1 to 16 are supported");
     }
-    grouping.sync_window = number(pnh_, "sync_window", grouping.sync_window);
-    grouping.max_wait = number(pnh_, "max_wait", grouping.max_wait);
+    grouping.sync_window = numberParam(pnh_, "sync_window", grouping.sync_window);
+    grouping.max_wait = numberParam(pnh_, "max_wait", grouping.max_wait);
     fusion_params_ = loadFusionParams(pnh_);
     grouper_ = std::make_unique<core::FrameGrouper<SensorFrame>>(
         static_cast<int>(sensor_names_.size()), grouping);

@@ -4,8 +4,6 @@
 //        [--sync-window S] [--max-wait S]
 // Writes /fusion/skeletons (the method of --params), /fusion/<method>/skeletons for each of
 // --methods, and copies the input's /mocap/skeletons, sensor skeletons, /tf and /tf_static.
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -13,8 +11,11 @@
 #include <sstream>
 #include <string>
 
+#include "progress_bar.h"
 #include "skeleton_fusion/ros/bag_fusion.h"
 #include "skeleton_fusion/ros/fusion_params_io.h"
+
+using skeleton_fusion::ProgressBar;
 
 namespace {
 
@@ -84,18 +85,10 @@ int main(int argc, char** argv) {
   }
   try {
     options.params = skeleton_fusion::loadFusionParamsFile(params_file);
-    const bool terminal = isatty(2) != 0;
-    int last_percent = -1;
+    ProgressBar progress("messages");
     const auto start = std::chrono::steady_clock::now();
-    const skeleton_fusion::BagFusionSummary summary =
-        skeleton_fusion::fuseBag(options, [&](long done, long total) {
-          const int percent = static_cast<int>(100 * done / std::max(1L, total));
-          if (percent == last_percent || (!terminal && percent % 10 != 0)) return;
-          last_percent = percent;
-          std::fprintf(stderr, "%s[%-25s] %3d%% %ld/%ld messages%s", terminal ? "\r" : "",
-                       std::string(percent / 4, '#').c_str(), percent, done, total,
-                       terminal ? (done >= total ? "\n" : "") : "\n");
-        });
+    const skeleton_fusion::BagFusionSummary summary = skeleton_fusion::fuseBag(
+        options, [&progress](long done, long total) { progress.update(done, total); });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr,

@@ -4,15 +4,13 @@
 //        --output OUT.bag
 // Topics: <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info (one stamp per capture),
 // <sensor>/depth/image_raw with --depth, /mocap/skeletons (ground truth), /tf_static.
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <memory>
 #include <string>
 
+#include "progress_bar.h"
 #include "skeleton_fusion/ros/simulation_bag.h"
 
 namespace {
@@ -96,26 +94,6 @@ bool parse(int argc, char** argv, Options* options) {
   return true;
 }
 
-// A progress bar on a terminal; a line every 10 % otherwise.
-class Progress {
- public:
-  explicit Progress(long total) : total_(std::max(1L, total)), terminal_(isatty(2) != 0) {}
-  void update(long done) {
-    const int percent = static_cast<int>(100 * done / total_);
-    if (percent == last_percent_ || (!terminal_ && percent % 10 != 0)) return;
-    last_percent_ = percent;
-    const int filled = percent / 4;
-    std::fprintf(stderr, "%s[%-25s] %3d%% %ld/%ld captures%s", terminal_ ? "\r" : "",
-                 std::string(filled, '#').c_str(), percent, done, total_, terminal_ ? "" : "\n");
-    if (terminal_ && done >= total_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  long total_;
-  bool terminal_;
-  int last_percent_ = -1;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -137,12 +115,9 @@ int main(int argc, char** argv) {
     bag_options.mocap_rate = options.mocap_rate;
     bag_options.compress = options.compress;
     const auto start = std::chrono::steady_clock::now();
-    std::unique_ptr<Progress> progress;
-    const skeleton_fusion::SimulationBagSummary summary =
-        skeleton_fusion::writeSimulationBag(bag_options, [&progress](long done, long total) {
-          if (!progress) progress = std::make_unique<Progress>(total);
-          progress->update(done);
-        });
+    skeleton_fusion::ProgressBar progress("captures");
+    const skeleton_fusion::SimulationBagSummary summary = skeleton_fusion::writeSimulationBag(
+        bag_options, [&progress](long done, long total) { progress.update(done, total); });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "simulate_rig: %s: %.1f s of '%s' seen by %d sensors, %ld captures, "
