@@ -10,18 +10,21 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2_ros tf2_msgs std_msgs sensor_msgs geometry_msgs
-  visualization_msgs message_filters rosbag message_generation)
+  visualization_msgs message_filters rosbag message_generation diagnostic_updater
+  dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 add_message_files(FILES Skeleton.msg SkeletonArray.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs sensor_msgs geometry_msgs message_runtime
+    diagnostic_updater dynamic_reconfigure
   DEPENDS EIGEN3)
 
 # --- Core: ROS-free. Only this package's headers and Eigen; links no catkin library. ---------
@@ -37,6 +40,9 @@ add_library(skeleton_fusion_core
   src/core/viterbi_smoother.cpp
   src/core/hypotheses.cpp
   src/core/fusion_engine.cpp
+  src/core/person_fusion.cpp
+  src/core/debug_overlay.cpp
+  src/core/recent_samples.cpp
   src/core/joint_error_stats.cpp
   src/core/synthetic_scene.cpp)
 target_include_directories(skeleton_fusion_core PUBLIC
@@ -86,7 +92,7 @@ add_executable(simulator_node src/nodes/simulator_node.cpp)
 target_link_libraries(simulator_node skeleton_fusion_ros)
 add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node skeleton_fusion_ros)
-add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 # --- Executables -----------------------------------------------------------------------------
 add_executable(fusion_demo src/tools/fusion_demo.cpp)
@@ -126,7 +132,8 @@ if(CATKIN_ENABLE_TESTING)
       test_skeleton_model test_pinhole_camera test_binary_mask test_silhouette_renderer
       test_observation_model test_dynamic_model test_joint_kalman_filter
       test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
-      test_joint_error_stats test_synthetic_scene test_frame_grouper)
+      test_joint_error_stats test_synthetic_scene test_frame_grouper test_person_fusion
+      test_debug_overlay test_recent_samples)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_core gtest_main)
   endforeach()
@@ -168,4 +175,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/fusion_missing_sensor.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_one_sensor.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_ten_sensors.test DEPENDENCIES test_fusion_graph)
+  add_rostest_gtest(test_sensor_loss test/ros/fusion_sensor_loss.test test/ros/test_sensor_loss.cpp)
+  target_link_libraries(test_sensor_loss skeleton_fusion_ros gtest)
 endif()

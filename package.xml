@@ -23,8 +23,11 @@
   <depend>message_filters</depend>
   <depend>rosbag</depend>
   <depend>tf2_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>libopenni2-dev</depend>

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/core/person_fusion.h"
 #include "skeleton_fusion/ros/conversions.h"
 
 namespace skeleton_fusion {
@@ -90,29 +91,29 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
   core::FrameGrouper<core::SensorInput> grouper(sensor_count, options.grouping);
   struct Method {
     std::string topic;
-    std::unique_ptr<core::FusionEngine> engine;
+    std::unique_ptr<core::PersonFusion> fusion;
   };
   std::vector<Method> methods;
-  methods.push_back({"/fusion/skeletons", std::make_unique<core::FusionEngine>(options.params)});
+  methods.push_back({"/fusion/skeletons", std::make_unique<core::PersonFusion>(options.params)});
   for (const std::string& name : options.extra_methods) {
     core::FusionParams params = options.params;
     params.method = core::parseFusionMethod(name);
-    methods.push_back({"/fusion/" + name + "/skeletons", std::make_unique<core::FusionEngine>(params)});
+    methods.push_back({"/fusion/" + name + "/skeletons", std::make_unique<core::PersonFusion>(params)});
   }
 
   rosbag::Bag output(options.output, rosbag::bagmode::Write);
   output.setCompression(rosbag::compression::LZ4);
   auto fuse = [&](const core::FrameGrouper<core::SensorInput>::Group& group) {
     ++summary.groups;
-    std::vector<core::SensorInput> inputs(sensor_count);
-    for (const auto& member : group.members) inputs[member.first] = member.second;
+    const std::vector<core::SensorInput> inputs = core::sensorInputsOf(group, sensor_count);
     for (size_t m = 0; m < methods.size(); ++m) {
-      const core::FusionOutput result = methods[m].engine->process(group.stamp, inputs);
-      if (!result.valid) continue;
       SkeletonArray fused;
       fused.header.stamp = ros::Time(group.stamp);
       fused.header.frame_id = options.world_frame;
-      fused.skeletons.push_back(toMsg(result.skeleton, 1));
+      for (const core::PersonEstimate& estimate : methods[m].fusion->process(group.stamp, inputs)) {
+        if (estimate.output.valid) fused.skeletons.push_back(toMsg(estimate.output.skeleton, estimate.track_id));
+      }
+      if (fused.skeletons.empty()) continue;
       output.write(methods[m].topic, fused.header.stamp, fused);
       if (m == 0) ++summary.fused;
     }

@@ -4,20 +4,49 @@
 
 #include <boost/bind/bind.hpp>
 #include <chrono>
+#include <cmath>
+#include <map>
 #include <stdexcept>
 
+#include "skeleton_fusion/core/debug_overlay.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/fusion_params_io.h"
 #include "skeleton_fusion/ros/skeleton_markers.h"
 
 namespace skeleton_fusion {
 
-FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+namespace {
+
+// The live-tunable subset of the parameters, as dynamic_reconfigure shows it.
+FusionConfig configOf(const core::FusionParams& params) {
+  FusionConfig config = FusionConfig::__getDefault__();
+  config.method = core::fusionMethodName(params.method);
+  config.mu = params.observation.mu;
+  config.sigma = params.observation.sigma;
+  config.sigma_scale = params.sigma_scale;
+  config.gate = params.kalman.gate;
+  config.lag = params.lag;
+  return config;
+}
+
+// A colour per track, so that several people can be told apart in rviz.
+std_msgs::ColorRGBA trackColour(int track_id) {
+  static const float palette[][3] = {
+      {0.1f, 1.0f, 0.3f}, {1.0f, 0.8f, 0.1f}, {0.2f, 0.8f, 1.0f}, {1.0f, 0.3f, 0.9f}};
+  const float* rgb = palette[(track_id - 1 + 4) % 4];
+  return colour(rgb[0], rgb[1], rgb[2]);
+}
+
+}  // namespace
+
+FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh) {
   pnh_.param("sensors", sensor_names_, std::vector<std::string>{"xtion1", "xtion2", "xtion3"});
   pnh_.param<std::string>("world_frame", world_frame_, "world");
   pnh_.param<std::string>("tf_prefix", tf_prefix_, "fused/");
   pnh_.param("publish_sensor_markers", publish_sensor_markers_, true);
   core::FrameGrouper<SensorFrame>::Params grouping;
+  core::FusionParams params;
   try {
     if (sensor_names_.empty() || sensor_names_.size() > 16) {
       throw std::invalid_argument("~sensors lists " + std::to_string(sensor_names_.size()) +
@@ -25,45 +54,82 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
     }
     grouping.sync_window = numberParam(pnh_, "sync_window", grouping.sync_window);
     grouping.max_wait = numberParam(pnh_, "max_wait", grouping.max_wait);
-    fusion_params_ = loadFusionParams(pnh_);
+    grouping.gone_after = numberParam(pnh_, "gone_after", grouping.gone_after);
+    debug_image_width_ = static_cast<int>(numberParam(pnh_, "debug_image_width", 160));
+    if (debug_image_width_ < 16 || debug_image_width_ > 640) {
+      throw std::invalid_argument("~debug_image_width " + std::to_string(debug_image_width_) +
+                                  " px must be within 16..640");
+    }
+    params = loadFusionParams(pnh_);
     grouper_ = std::make_unique<core::FrameGrouper<SensorFrame>>(
         static_cast<int>(sensor_names_.size()), grouping);
-    engine_ = std::make_unique<core::FusionEngine>(fusion_params_);
+    fusion_ = std::make_unique<core::PersonFusion>(params);
   } catch (const std::exception& error) {
     ROS_FATAL("fusion: %s; the fusion does not start", error.what());
     return;
   }
+  requested_params_ = params;
   if (!tf_prefix_.empty() && tf_prefix_.front() == '/') tf_prefix_.erase(0, 1);
 
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
   skeletons_publisher_ = nh_.advertise<SkeletonArray>("fusion/skeletons", 10);
   smoothed_publisher_ = nh_.advertise<SkeletonArray>("fusion/skeletons_smoothed", 10);
   markers_publisher_ = nh_.advertise<visualization_msgs::MarkerArray>("fusion/markers", 10);
+  debug_publisher_ = nh_.advertise<sensor_msgs::Image>("fusion/debug_image", 2);
+
+  counters_.resize(sensor_names_.size());
+  for (SensorCounters& counters : counters_) counters.reported_at = ros::WallTime::now();
   subscriptions_.resize(sensor_names_.size());
+  diagnostics_.setHardwareID("skeleton_fusion");
+  diagnostics_.add("fusion", boost::bind(&FusionRos::diagnoseFusion, this, boost::placeholders::_1));
   for (size_t k = 0; k < sensor_names_.size(); ++k) {
     SensorSubscription& sub = subscriptions_[k];
     sub.name = sensor_names_[k];
     sub.skeletons = std::make_unique<message_filters::Subscriber<SkeletonArray>>(nh_, sub.name + "/skeletons", 5);
     sub.mask = std::make_unique<message_filters::Subscriber<sensor_msgs::Image>>(nh_, sub.name + "/user_mask", 5);
     sub.info = std::make_unique<message_filters::Subscriber<sensor_msgs::CameraInfo>>(nh_, sub.name + "/camera_info", 5);
+    // Every message is counted on arrival, so that the unpaired ones show in diagnostics.
+    const int sensor = static_cast<int>(k);
+    sub.skeletons->registerCallback([this, sensor](const SkeletonArray::ConstPtr&) { onMessage(sensor); });
+    sub.mask->registerCallback([this, sensor](const sensor_msgs::Image::ConstPtr&) { onMessage(sensor); });
+    sub.info->registerCallback([this, sensor](const sensor_msgs::CameraInfo::ConstPtr&) { onMessage(sensor); });
     sub.synchronizer = std::make_unique<Synchronizer>(*sub.skeletons, *sub.mask, *sub.info, 10);
     sub.synchronizer->registerCallback(
-        boost::bind(&FusionRos::onCapture, this, static_cast<int>(k), boost::placeholders::_1,
+        boost::bind(&FusionRos::onCapture, this, sensor, boost::placeholders::_1,
                     boost::placeholders::_2, boost::placeholders::_3));
+    diagnostics_.add("sensor " + sub.name, boost::bind(&FusionRos::diagnoseSensor, this, sensor,
+                                                       boost::placeholders::_1));
   }
+  last_report_ = ros::WallTime::now();
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(0.5), [this](const ros::TimerEvent&) {
+    diagnostics_.update();
+  });
+
+  // Start from the loaded parameters, not from the .cfg's defaults.
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<FusionConfig>>(reconfigure_mutex_, pnh_);
+  reconfigure_->updateConfig(configOf(params));
+  reconfigure_->setCallback(boost::bind(&FusionRos::onReconfigure, this, boost::placeholders::_1,
+                                        boost::placeholders::_2));
+
   worker_ = std::thread(&FusionRos::work, this);
   ROS_INFO("fusion: %zu sensors, method %s, window %d, lag %d, sync window %.1f ms, max wait %.0f ms",
-           sensor_names_.size(), core::fusionMethodName(fusion_params_.method).c_str(),
-           fusion_params_.window, fusion_params_.lag, 1e3 * grouping.sync_window,
-           1e3 * grouping.max_wait);
+           sensor_names_.size(), core::fusionMethodName(params.method).c_str(), params.window,
+           params.lag, 1e3 * grouping.sync_window, 1e3 * grouping.max_wait);
 }
 
 FusionRos::~FusionRos() {
   // Unsubscribe first, so that no capture reaches the grouper while the worker stops.
   subscriptions_.clear();
+  diagnostics_timer_.stop();
+  reconfigure_.reset();
   stopping_ = true;
   wake_.notify_all();
   if (worker_.joinable()) worker_.join();
+}
+
+void FusionRos::onMessage(int sensor) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++counters_[sensor].messages;
 }
 
 void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
@@ -72,6 +138,8 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
   SensorSubscription& sub = subscriptions_[sensor];
   const ros::Time stamp = skeletons->header.stamp;
   SensorFrame frame;
+  std::string problem;
+  bool no_transform = false;
   try {
     geometry_msgs::TransformStamped to_world =
         tf_buffer_.lookupTransform(world_frame_, skeletons->header.frame_id, stamp);
@@ -81,80 +149,231 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
     ROS_WARN_THROTTLE(5.0, "fusion: no transform from %s to %s at %.3f (%s); sensor %s skipped",
                       skeletons->header.frame_id.c_str(), world_frame_.c_str(),
                       stamp.toSec(), error.what(), sub.name.c_str());
-    return;
+    problem = error.what();
+    no_transform = true;
   } catch (const std::invalid_argument& error) {
     ROS_WARN_THROTTLE(5.0, "fusion: sensor %s: %s; capture dropped", sub.name.c_str(), error.what());
-    return;
+    problem = error.what();
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    grouper_->add(sensor, stamp.toSec(), std::move(frame), ros::Time::now().toSec());
+    SensorCounters& counters = counters_[sensor];
+    ++counters.captures;
+    if (!problem.empty()) {
+      ++(no_transform ? counters.no_transform : counters.invalid);
+      counters.last_problem = problem;
+      return;
+    }
+    counters.last_stamp = stamp.toSec();
+    grouper_->add(sensor, stamp.toSec(), std::move(frame), ros::WallTime::now().toSec());
   }
   wake_.notify_one();
 }
 
+void FusionRos::onReconfigure(FusionConfig& config, uint32_t /*level*/) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  core::FusionParams params = requested_params_;
+  try {
+    params.method = core::parseFusionMethod(config.method);
+    params.observation.mu = config.mu;
+    params.observation.sigma = config.sigma;
+    params.sigma_scale = config.sigma_scale;
+    params.kalman.gate = config.gate;
+    params.lag = config.lag;
+    const std::string error = params.validationError();
+    if (!error.empty()) throw std::invalid_argument(error);
+  } catch (const std::invalid_argument& error) {
+    ROS_ERROR("fusion: reconfigure refused (%s); the parameters stay as they were", error.what());
+    config = configOf(requested_params_);  // what the server shows and stores
+    return;
+  }
+  if (params.method != requested_params_.method) {
+    ROS_INFO("fusion: method %s -> %s; the fusion restarts",
+             core::fusionMethodName(requested_params_.method).c_str(), config.method.c_str());
+  }
+  requested_params_ = params;
+  new_params_ = params;
+}
+
 void FusionRos::work() {
   while (!stopping_ && ros::ok()) {
-    std::vector<core::FrameGrouper<SensorFrame>::Group> groups;
+    std::vector<Group> groups;
+    std::optional<core::FusionParams> params;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait_for(lock, std::chrono::milliseconds(5));
-      groups = grouper_->poll(ros::Time::now().toSec());
+      groups = grouper_->poll(ros::WallTime::now().toSec());
+      params.swap(new_params_);
     }
-    for (const auto& group : groups) fuse(group);
+    if (params) {
+      try {
+        fusion_->setParams(*params);
+      } catch (const std::invalid_argument& error) {
+        ROS_ERROR("fusion: parameters not applied: %s", error.what());
+      }
+    }
+    for (const Group& group : groups) fuse(group);
   }
 }
 
-void FusionRos::fuse(const core::FrameGrouper<SensorFrame>::Group& group) {
-  std::vector<core::SensorInput> inputs(sensor_names_.size());
-  for (const auto& member : group.members) inputs[member.first] = member.second;
-  const core::FusionOutput output = engine_->process(group.stamp, inputs);
-  for (const std::string& warning : output.warnings) {
-    ROS_WARN_THROTTLE(5.0, "fusion: %s", warning.c_str());
-  }
-  if (!output.valid) return;
-  const ros::Time stamp(group.stamp);
-
+void FusionRos::fuse(const Group& group) {
+  const std::vector<core::PersonEstimate> estimates =
+      fusion_->process(group.stamp, core::sensorInputsOf(group, static_cast<int>(sensor_names_.size())));
+  std_msgs::Header header;
+  header.stamp = ros::Time(group.stamp);
+  header.frame_id = world_frame_;
   SkeletonArray fused;
-  fused.header.stamp = stamp;
-  fused.header.frame_id = world_frame_;
-  fused.skeletons.push_back(toMsg(output.skeleton, track_id_));
-  skeletons_publisher_.publish(fused);
-  if (output.smoothed_valid) {
-    SkeletonArray smoothed;
-    smoothed.header.stamp = ros::Time(output.smoothed_stamp);
-    smoothed.header.frame_id = world_frame_;
-    smoothed.skeletons.push_back(toMsg(output.smoothed, track_id_));
-    smoothed_publisher_.publish(smoothed);
-  }
-
+  fused.header = header;
+  std::map<double, SkeletonArray> smoothed;  // by stamp: tracks may lag differently
   std::vector<geometry_msgs::TransformStamped> joints;
-  for (int joint = 0; joint < core::kJointCount; ++joint) {
-    if (!output.skeleton.isValid(joint)) continue;
-    geometry_msgs::TransformStamped transform;
-    transform.header = fused.header;
-    transform.child_frame_id = tf_prefix_ + core::jointName(joint) + "_" + std::to_string(track_id_);
-    transform.transform.translation.x = output.skeleton.positions[joint].x();
-    transform.transform.translation.y = output.skeleton.positions[joint].y();
-    transform.transform.translation.z = output.skeleton.positions[joint].z();
-    transform.transform.rotation.w = 1.0;
-    joints.push_back(transform);
+  visualization_msgs::MarkerArray markers;
+  const bool want_markers = markers_publisher_.getNumSubscribers() > 0;
+  const core::Skeleton* first_fused = nullptr;
+  for (const core::PersonEstimate& estimate : estimates) {
+    const core::FusionOutput& output = estimate.output;
+    for (const std::string& warning : output.warnings) {
+      ROS_WARN_THROTTLE(5.0, "fusion: %s", warning.c_str());
+    }
+    if (!output.valid) continue;
+    if (!first_fused) first_fused = &output.skeleton;
+    fused.skeletons.push_back(toMsg(output.skeleton, estimate.track_id));
+    if (output.smoothed_valid) {
+      SkeletonArray& array = smoothed[output.smoothed_stamp];
+      array.header.stamp = ros::Time(output.smoothed_stamp);
+      array.header.frame_id = world_frame_;
+      array.skeletons.push_back(toMsg(output.smoothed, estimate.track_id));
+    }
+    const std::string suffix = "_" + std::to_string(estimate.track_id);
+    for (int joint = 0; joint < core::kJointCount; ++joint) {
+      if (!output.skeleton.isValid(joint)) continue;
+      geometry_msgs::TransformStamped transform;
+      transform.header = header;
+      transform.child_frame_id = tf_prefix_ + core::jointName(joint) + suffix;
+      transform.transform.translation.x = output.skeleton.positions[joint].x();
+      transform.transform.translation.y = output.skeleton.positions[joint].y();
+      transform.transform.translation.z = output.skeleton.positions[joint].z();
+      transform.transform.rotation.w = 1.0;
+      joints.push_back(transform);
+    }
+    if (want_markers) {
+      appendSkeletonMarkers(output.skeleton, header, "fused", estimate.track_id,
+                            trackColour(estimate.track_id), 0.2, &markers);
+    }
   }
-  tf_broadcaster_.sendTransform(joints);
 
-  if (markers_publisher_.getNumSubscribers() > 0) {
-    visualization_msgs::MarkerArray markers;
-    appendSkeletonMarkers(output.skeleton, fused.header, "fused", track_id_,
-                          colour(0.1f, 1.0f, 0.3f), 0.2, &markers);
+  if (!fused.skeletons.empty()) {
+    skeletons_publisher_.publish(fused);
+    for (const auto& entry : smoothed) smoothed_publisher_.publish(entry.second);
+    tf_broadcaster_.sendTransform(joints);
+  }
+  if (want_markers) {
     if (publish_sensor_markers_) {
       for (const auto& member : group.members) {
         if (!member.second.has_skeleton) continue;
-        appendSkeletonMarkers(member.second.skeleton, fused.header,
-                              sensor_names_[member.first], 0, colour(0.5f, 0.5f, 0.9f, 0.6f), 0.2,
-                              &markers);
+        appendSkeletonMarkers(member.second.skeleton, header, sensor_names_[member.first], 0,
+                              colour(0.5f, 0.5f, 0.9f, 0.6f), 0.2, &markers);
       }
     }
-    markers_publisher_.publish(markers);
+    if (!markers.markers.empty()) markers_publisher_.publish(markers);
+  }
+  if (debug_publisher_.getNumSubscribers() > 0) publishDebugImage(group, header, first_fused);
+
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fused.skeletons.empty()) {
+    ++published_;
+    latencies_.add(ros::WallTime::now().toSec() - group.last_arrival);
+  }
+  engine_stats_ = fusion_->tracks().front().engine->stats();
+}
+
+void FusionRos::publishDebugImage(const Group& group, const std_msgs::Header& header,
+                                  const core::Skeleton* fused) {
+  std::vector<core::OverlayView> views(sensor_names_.size());
+  for (const auto& member : group.members) {
+    views[member.first].mask = member.second.mask;
+    views[member.first].camera = member.second.camera;
+  }
+  const core::RgbImage overlay = core::debugOverlay(views, fused ? *fused : core::Skeleton(),
+                                                    fused != nullptr, renderer_, debug_image_width_);
+  sensor_msgs::Image image;
+  image.header = header;
+  image.width = overlay.width;
+  image.height = overlay.height;
+  image.encoding = "rgb8";
+  image.step = 3 * overlay.width;
+  image.data = overlay.pixels;
+  debug_publisher_.publish(image);
+}
+
+void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SensorCounters& counters = counters_[sensor];
+  const double now = ros::Time::now().toSec();
+  const ros::WallTime wall_now = ros::WallTime::now();
+  const double elapsed = std::max(1e-3, (wall_now - counters.reported_at).toSec());
+  const double rate = (counters.captures - counters.captures_reported) / elapsed;
+  counters.captures_reported = counters.captures;
+  counters.reported_at = wall_now;
+  const double age = counters.last_stamp > 0.0 ? now - counters.last_stamp : NAN;
+  const long unpaired = counters.messages - 3 * counters.captures;
+  const bool gone = grouper_->isGone(sensor, wall_now.toSec());
+  if (counters.captures == 0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no capture yet");
+  } else if (gone) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "silent: not waited for");
+  } else if (counters.invalid + counters.no_transform > 0 && rate < 1.0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "captures refused: " + counters.last_problem);
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "fusing");
+  }
+  status.add("capture rate (Hz)", rate);
+  status.add("age of the newest capture (s)", age);
+  status.add("captures", counters.captures);
+  status.add("unpaired messages (skeletons, user_mask, camera_info of different stamps)",
+             std::max(0L, unpaired));
+  status.add("refused captures (encoding, size, camera_info)", counters.invalid);
+  status.add("captures without a transform", counters.no_transform);
+  status.add("last problem", counters.last_problem);
+}
+
+void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::WallTime now = ros::WallTime::now();
+  const double elapsed = std::max(1e-3, (now - last_report_).toSec());
+  const double rate = (published_ - published_reported_) / elapsed;
+  published_reported_ = published_;
+  last_report_ = now;
+  const core::FrameGrouperStats& grouping = grouper_->stats();
+  const core::FusionStats& engine = engine_stats_;
+  if (published_ == 0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "nothing fused yet");
+  } else if (rate < 1.0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no recent output");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                   "fusing with " + core::fusionMethodName(requested_params_.method));
+  }
+  status.add("output rate (Hz)", rate);
+  status.add("latency p50 (ms)", 1e3 * latencies_.percentile(50));
+  status.add("latency p99 (ms)", 1e3 * latencies_.percentile(99));
+  status.add("latency max (ms)", 1e3 * latencies_.max());
+  status.add("complete groups", grouping.complete_groups);
+  status.add("partial groups", grouping.partial_groups);
+  status.add("late captures dropped", grouping.late_frames);
+  status.add("duplicate captures dropped (a sensor faster than the others)", grouping.replaced_duplicates);
+  status.add("resets (stamps went back: bag loop)", grouping.resets + engine.resets);
+  status.add("groups dropped unpolled", grouping.dropped_unpolled);
+  status.add("frames fused", engine.frames);
+  status.add("stale frames dropped", engine.dropped_stale);
+  status.add("re-initialisations (gap > max_gap)", engine.reinitialisations);
+  status.add("NaN or infinite joints ignored", engine.invalid_joints);
+  status.add("masks refused (size vs camera_info)", engine.rejected_masks);
+  status.add("skeletons behind their camera", engine.rejected_skeletons);
+  status.add("Kalman measurements accepted", engine.gate.accepted);
+  status.add("Kalman measurements rejected by the gate", engine.gate.rejected);
+  for (int kind = 0; kind < core::kHypothesisKindCount; ++kind) {
+    status.add(std::string("wins: ") + core::hypothesisKindName(static_cast<core::HypothesisKind>(kind)),
+               engine.wins[kind]);
   }
 }
 

@@ -153,6 +153,7 @@ TEST(FrameGrouper, ThreeSensorsWithPhasesAndClockOffsetsGiveCompleteGroups) {
     for (const auto& member : group.members) EXPECT_EQ(member.second.index, static_cast<int>(g));
     // Out as soon as its last frame arrived: no waiting.
     EXPECT_DOUBLE_EQ(emitted[g].emitted_at, latestArrival(group)) << "group " << g;
+    EXPECT_DOUBLE_EQ(group.last_arrival, latestArrival(group)) << "group " << g;
   }
   EXPECT_EQ(grouper.stats().complete_groups, frames);
   EXPECT_EQ(grouper.stats().partial_groups, 0);

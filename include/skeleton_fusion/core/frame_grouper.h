@@ -85,6 +85,7 @@ class FrameGrouper {
     double stamp = 0.0;  // earliest member stamp; strictly increasing from group to group
     std::vector<std::pair<int, Frame>> members;  // (sensor index, frame), sorted by sensor
     bool complete = false;  // every sensor not gone (when the group was decided) is a member
+    double last_arrival = 0.0;  // arrival of its newest member (latency is measured from it)
   };
 
   // Throws std::invalid_argument naming the bad value.
@@ -161,6 +162,7 @@ class FrameGrouper {
     int sensor;
     double stamp;
     Frame frame;
+    double arrival;
   };
   struct OpenGroup {
     long id;
@@ -239,7 +241,7 @@ class FrameGrouper {
         return;
       }
       OpenGroup group{next_id_++, arrival, {}};
-      group.members.push_back(Member{sensor, stamp, std::move(frame)});
+      group.members.push_back(Member{sensor, stamp, std::move(frame), arrival});
       open_.push_back(std::move(group));
       sortOpen();
       while (open_.size() > params_.max_pending) {  // bounded under a flood
@@ -249,7 +251,7 @@ class FrameGrouper {
     }
     Member* held = best->memberOf(sensor);
     if (held == nullptr) {
-      best->members.push_back(Member{sensor, stamp, std::move(frame)});
+      best->members.push_back(Member{sensor, stamp, std::move(frame), arrival});
       sortOpen();
       return;
     }
@@ -334,8 +336,11 @@ class FrameGrouper {
     std::sort(open.members.begin(), open.members.end(),
               [](const Member& a, const Member& b) { return a.sensor < b.sensor; });
     group.members.reserve(open.members.size());
-    for (Member& member : open.members) group.members.emplace_back(member.sensor,
-                                                                   std::move(member.frame));
+    group.last_arrival = open.members.front().arrival;
+    for (Member& member : open.members) {
+      group.last_arrival = std::max(group.last_arrival, member.arrival);
+      group.members.emplace_back(member.sensor, std::move(member.frame));
+    }
     ++(group.complete ? stats_.complete_groups : stats_.partial_groups);
     has_emitted_ = true;
     last_emitted_stamp_ = group.stamp;

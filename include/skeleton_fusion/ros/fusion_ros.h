@@ -1,8 +1,8 @@
 // The fusion of N depth sensors as a ROS component: per sensor, skeletons, user mask and
 // camera_info of one capture are paired exactly (message_filters); across sensors, captures are
 // grouped by stamp (core/frame_grouper.h, any count of sensors) and each group is fused by the
-// core engine of its person, on a worker thread of its own so that the nodelet manager's
-// threads never wait for the fusion.
+// core engine of its person (core/person_fusion.h), on a worker thread of its own so that the
+// nodelet manager's threads never wait for the fusion.
 //
 // Parameters (private namespace; config/fusion.yaml documents the fusion's own):
 //   ~sensors        (string list) sensor namespaces, 1 to 16      [xtion1, xtion2, xtion3]
@@ -10,16 +10,23 @@
 //   ~tf_prefix      (string) prefix of the per-joint TF frames     fused/
 //   ~sync_window    (double) s, captures of one instant lie within this   1/60
 //   ~max_wait       (double) s, a group is fused at most this long after its first capture  0.05
+//   ~gone_after     (double) s, a sensor silent this long is not waited for   1.0
 //   ~publish_sensor_markers (bool) each sensor's raw skeleton in fusion/markers   true
+//   ~debug_image_width (int) px, width of each sensor's tile in fusion/debug_image   160
 //   ~method, ~window, ~lag, ~mu, ~sigma, ~sigma_scale, ~dynamic_noise_floor,
 //   ~sensor_jitter_at_2m, ~render_width, ~max_gap, ~max_jump_back, ~kalman_hypothesis,
 //   ~kalman/{reference_step, position_process_noise, velocity_process_noise,
 //            measurement_noise, velocity_decay, gate}, ~joint_speed_sigmas (15 values)
+// Live-tunable through dynamic_reconfigure (cfg/Fusion.cfg): method, mu, sigma, sigma_scale,
+// gate, lag.
 // Subscribes <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info; tf2 for extrinsics.
 // Publishes fusion/skeletons (zero lag, world frame), fusion/skeletons_smoothed (fixed lag,
-// stamped with its own time), fusion/markers, and TF frames <tf_prefix><joint>_<track id>.
+// stamped with its own time), fusion/markers, fusion/debug_image (only while subscribed),
+// /diagnostics, and TF frames <tf_prefix><joint>_<track id>.
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <message_filters/subscriber.h>
 #include <message_filters/time_synchronizer.h>
 #include <ros/ros.h>
@@ -30,16 +37,21 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <atomic>
+#include <boost/thread/recursive_mutex.hpp>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "skeleton_fusion/FusionConfig.h"
 #include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/core/frame_grouper.h"
-#include "skeleton_fusion/core/fusion_engine.h"
+#include "skeleton_fusion/core/person_fusion.h"
+#include "skeleton_fusion/core/recent_samples.h"
+#include "skeleton_fusion/core/silhouette_renderer.h"
 
 namespace skeleton_fusion {
 
@@ -50,6 +62,7 @@ class FusionRos {
 
  private:
   using SensorFrame = core::SensorInput;  // one sensor's capture, ready for the core
+  using Group = core::FrameGrouper<SensorFrame>::Group;
   using Synchronizer =
       message_filters::TimeSynchronizer<SkeletonArray, sensor_msgs::Image, sensor_msgs::CameraInfo>;
   struct SensorSubscription {
@@ -60,33 +73,63 @@ class FusionRos {
     std::unique_ptr<Synchronizer> synchronizer;
     uint16_t last_user_id = 0;  // the person's label while NiTE has no skeleton for it
   };
+  // What happened to one sensor's messages (under mutex_), for diagnostics.
+  struct SensorCounters {
+    long messages = 0;      // on the three topics
+    long captures = 0;      // paired into a capture of one stamp
+    long invalid = 0;       // refused: encoding, size, camera_info
+    long no_transform = 0;  // no extrinsics at the capture's stamp
+    long captures_reported = 0;  // `captures` at the last diagnostics update
+    ros::WallTime reported_at;   // when that was
+    double last_stamp = 0.0;     // ROS time of the newest capture, 0 before any
+    std::string last_problem;
+  };
 
+  void onMessage(int sensor);
   void onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
                  const sensor_msgs::Image::ConstPtr& mask,
                  const sensor_msgs::CameraInfo::ConstPtr& info);
+  void onReconfigure(FusionConfig& config, uint32_t level);
   void work();
-  void fuse(const core::FrameGrouper<SensorFrame>::Group& group);
+  void fuse(const Group& group);
+  void publishDebugImage(const Group& group, const std_msgs::Header& header,
+                         const core::Skeleton* fused);
+  void diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusWrapper& status);
+  void diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_, pnh_;
   std::vector<std::string> sensor_names_;
   std::string world_frame_, tf_prefix_;
   bool publish_sensor_markers_ = true;
-  core::FusionParams fusion_params_;
+  int debug_image_width_ = 160;
 
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  ros::Publisher skeletons_publisher_, smoothed_publisher_, markers_publisher_;
+  ros::Publisher skeletons_publisher_, smoothed_publisher_, markers_publisher_, debug_publisher_;
   std::vector<SensorSubscription> subscriptions_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<FusionConfig>> reconfigure_;
 
-  // Shared between the subscriber callbacks and the worker, under mutex_.
+  // Shared between the subscriber callbacks, the worker, diagnostics and reconfigure, under
+  // mutex_.
   std::mutex mutex_;
   std::condition_variable wake_;
   std::unique_ptr<core::FrameGrouper<SensorFrame>> grouper_;
+  core::FusionParams requested_params_;           // the latest accepted by reconfigure
+  std::optional<core::FusionParams> new_params_;  // for the worker to apply
+  std::vector<SensorCounters> counters_;
+  core::FusionStats engine_stats_;  // the worker's engine's, copied after each frame
+  core::RecentSamples latencies_;   // s, last capture of a group to the fused publish
+  long published_ = 0, published_reported_ = 0;
+  ros::WallTime last_report_;
   std::atomic<bool> stopping_{false};
-  // The worker's own: one engine per tracked person (one person for now: track 1).
-  std::unique_ptr<core::FusionEngine> engine_;
-  uint16_t track_id_ = 1;
+
+  // The worker's own.
+  std::unique_ptr<core::PersonFusion> fusion_;
+  core::SilhouetteRenderer renderer_;
   std::thread worker_;
 };
 

@@ -1,0 +1,128 @@
+// NiTE2 loaded at run time: dlopen of libNiTE2.so and dlsym of the C functions the Xtion driver
+// needs (declared in nite2_c_api.h), so that the package builds, and its tests run, without the
+// proprietary SDK. ROS-free; errors are returned as text that names every path tried.
+//
+// Where libNiTE2.so is looked for (nite2CandidatePaths), first found wins:
+//   1. the driver's path parameter: the library file, or a directory holding libNiTE2.so;
+//   2. $NITE2, the same (this package's own variable; a directory may also be the SDK root,
+//      whose Redist/ holds the library);
+//   3. $NITE2_REDIST64, then $NITE2_REDIST: the directories the SDK's install.sh writes into
+//      NiTEDevEnvironment (REDIST64 on x86_64, REDIST elsewhere), also read by PrimeSense's own
+//      Python binding;
+//   4. plain "libNiTE2.so": the dynamic loader's search (LD_LIBRARY_PATH, ld.so.cache).
+//
+// What the caller must provide besides the library:
+//  * NiTE's data: NiTE 2.2 opens "./NiTE2/s.dat" (beside it h.dat, *.ini) relative to the process's
+//    current working directory when a user tracker is created; it fails with "Could not find
+//    data file ./NiTE2/s.dat / current working directory = ..." otherwise. A ROS node's working
+//    directory is ~/.ros, so the caller either starts the node in the SDK's Redist directory
+//    (launch cwd, or a wrapper script), or links/copies Redist/NiTE2 into the working directory.
+//    Changing the working directory from inside a running node is process-wide and racy, so
+//    this code never does it; nite2DataDirectoryCheck only reports.
+//  * OpenNI2, initialised by the caller before Nite2Library::initialize(): libNiTE2.so resolves
+//    its own libOpenNI2.so through the loader, which must be the same copy the driver uses
+//    (one OpenNI2 instance owns the device).
+//
+// Not thread-safe: one thread loads, initialises and destroys.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "skeleton_fusion/driver/nite2_c_api.h"
+
+namespace skeleton_fusion::driver {
+
+inline constexpr const char* kNite2LibraryFileName = "libNiTE2.so";
+
+// The environment variables consulted after the path parameter; empty means unset.
+struct Nite2Environment {
+  std::string nite2;           // $NITE2
+  std::string nite2_redist64;  // $NITE2_REDIST64
+  std::string nite2_redist;    // $NITE2_REDIST
+
+  // The three variables of this process.
+  static Nite2Environment fromProcess();
+};
+
+// The paths to try, in order, without duplicates (see the header comment). An existing
+// directory becomes <dir>/libNiTE2.so (for $NITE2 also <dir>/Redist/libNiTE2.so); anything
+// else is tried as given. Empty entries are skipped; the last entry is always "libNiTE2.so".
+std::vector<std::string> nite2CandidatePaths(const std::string& path_parameter,
+                                             const Nite2Environment& environment);
+// The same with $NITE2's value given (nullptr when unset) and $NITE2_REDIST64 / $NITE2_REDIST
+// read from this process's environment.
+std::vector<std::string> nite2CandidatePaths(const std::string& path_parameter,
+                                             const char* nite2_env);
+
+// Whether NiTE's user tracker would find its data below `base_directory` (empty: the current
+// working directory, which is where NiTE looks): <base>/NiTE2/s.dat, the file NiTE names when
+// it does not. (The SDK's Redist/NiTE2 also holds h.dat and .ini files for the hand tracker.)
+struct Nite2DataDirectoryCheck {
+  bool found = false;
+  std::string data_directory;  // absolute <base>/NiTE2
+  std::string message;         // what is missing and what to do, or that all is there
+};
+Nite2DataDirectoryCheck nite2DataDirectoryCheck(const std::string& base_directory = "");
+
+// The NiTE2 C entry points, resolved. Every one is non-null in a loaded Nite2Library.
+struct Nite2Functions {
+  nite::NiteInitializeFn initialize = nullptr;
+  nite::NiteShutdownFn shutdown = nullptr;
+  nite::NiteGetVersionFn getVersion = nullptr;
+  nite::NiteInitializeUserTrackerFn initializeUserTracker = nullptr;
+  nite::NiteInitializeUserTrackerByDeviceFn initializeUserTrackerByDevice = nullptr;
+  nite::NiteShutdownUserTrackerFn shutdownUserTracker = nullptr;
+  nite::NiteStartSkeletonTrackingFn startSkeletonTracking = nullptr;
+  nite::NiteStopSkeletonTrackingFn stopSkeletonTracking = nullptr;
+  nite::NiteSetSkeletonSmoothingFn setSkeletonSmoothing = nullptr;
+  nite::NiteReadUserTrackerFrameFn readUserTrackerFrame = nullptr;
+  nite::NiteUserTrackerFrameAddRefFn userTrackerFrameAddRef = nullptr;
+  nite::NiteUserTrackerFrameReleaseFn userTrackerFrameRelease = nullptr;
+};
+
+class Nite2Library {
+ public:
+  // dlopens the candidates in order (RTLD_NOW | RTLD_LOCAL) and keeps the first that opens,
+  // exports every function of Nite2Functions and reports NiTE version 2.2.x (the only one whose
+  // structs nite2_c_api.h matches). On failure returns nullptr and, when `error` is given,
+  // fills it with one line per candidate: the path and why it was refused (dlerror(), the
+  // missing symbol, or the version).
+  static std::unique_ptr<Nite2Library> load(const std::vector<std::string>& candidate_paths,
+                                            std::string* error);
+
+  // niteShutdown() if initialize() succeeded, then dlclose. Every Nite2UserTracker made with
+  // this library must be destroyed first.
+  ~Nite2Library();
+  Nite2Library(const Nite2Library&) = delete;
+  Nite2Library& operator=(const Nite2Library&) = delete;
+
+  // niteInitialize(); needs OpenNI2 initialised. Idempotent once it has succeeded.
+  bool initialize(std::string* error);
+  bool initialized() const { return initialized_; }
+
+  // The candidate that loaded, as given, and the file the loader actually mapped (absolute
+  // when the loader says so; e.g. for plain "libNiTE2.so").
+  const std::string& requestedPath() const { return requested_path_; }
+  const std::string& loadedPath() const { return loaded_path_; }
+  // The directory of loadedPath(): the SDK's Redist, normally, which holds NiTE2/.
+  std::string directory() const;
+
+  const nite::NiteVersion& version() const { return version_; }
+  std::string versionString() const;  // "2.2.0.11"
+
+  const Nite2Functions& functions() const { return functions_; }
+
+ private:
+  Nite2Library() = default;
+
+  void* handle_ = nullptr;
+  bool initialized_ = false;
+  std::string requested_path_;
+  std::string loaded_path_;
+  nite::NiteVersion version_{};
+  Nite2Functions functions_;
+};
+
+}  // namespace skeleton_fusion::driver

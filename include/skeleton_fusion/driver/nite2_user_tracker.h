@@ -1,0 +1,90 @@
+// One NiTE2 user tracker over a loaded Nite2Library, giving ROS-free frames: the users in
+// view with their skeletons in the package's joint order, in metres, in the depth camera's
+// optical frame, and the user label map.
+//
+// Per frame (readFrame): one niteReadUserTrackerFrame, released again before returning,
+// whatever happens. Skeleton tracking is started for every user NiTE flags as new; NiTE then
+// calibrates for a few frames before the skeleton is tracked. Users out of the scene (not
+// visible) or lost are left out.
+//
+// Conversion: NiTE's joints are millimetres in the depth camera's frame with x right, y up,
+// z forward; the optical frame has x right, y down, z forward, so (x, y, z) mm becomes
+// (x, -y, z) / 1000 m. That assumes an unmirrored depth stream, which the driver should set
+// (OpenNI2's mirroring flips the image; how NiTE's x follows it is not verified here). NiTE's
+// joint order (torso 9th) is mapped to core::Joint by name.
+// A joint's confidence is NiTE's positionConfidence, and 0 when a coordinate is NaN or
+// infinite or the skeleton is not tracked.
+//
+// Not thread-safe; readFrame blocks until NiTE has processed the next depth frame.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skeleton_fusion/core/skeleton_model.h"
+#include "skeleton_fusion/driver/nite2_c_api.h"
+#include "skeleton_fusion/driver/nite2_library.h"
+
+namespace skeleton_fusion::driver {
+
+struct TrackedUser {
+  int user_id = 0;
+  core::Skeleton skeleton;  // metres, depth camera optical frame (x right, y down, z forward)
+  bool skeleton_tracked = false;  // NiTE's skeleton state is TRACKED
+};
+
+struct TrackedUsersFrame {
+  std::uint64_t timestamp_us = 0;  // NiTE's timestamp of the depth frame, device clock
+  int frame_index = 0;
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint16_t> user_map;  // row-major width * height, user id per pixel, 0 = none
+  std::vector<TrackedUser> users;
+};
+
+// core::Joint of each NiteJointType (index = NiTE's joint type).
+extern const std::array<int, nite::NITE_JOINT_COUNT> kNiteJointToCoreJoint;
+
+// (x, y, z) mm, y up -> metres in the optical frame, y down.
+Eigen::Vector3d niteToOpticalMetres(const nite::NitePoint3f& position_mm);
+
+// The users and map of one NiTE frame, as described above (no NiTE call). False, with
+// `error`, when the frame is inconsistent (negative counts, null arrays, stride too small).
+bool convertNiteFrame(const nite::NiteUserTrackerFrame& frame, TrackedUsersFrame* out,
+                      std::string* error);
+
+class Nite2UserTracker {
+ public:
+  // `library` must outlive this tracker.
+  explicit Nite2UserTracker(Nite2Library& library);
+  ~Nite2UserTracker();  // close()
+  Nite2UserTracker(const Nite2UserTracker&) = delete;
+  Nite2UserTracker& operator=(const Nite2UserTracker&) = delete;
+
+  // Initialises NiTE if not yet done, then creates the tracker on `openni_device`: the address
+  // of an open openni::Device (the C++ object of OpenNI.h, which NiTE reads as such, not an
+  // OniDeviceHandle), or nullptr for NiTE to open any device itself. On failure `error` says
+  // why, with the data-directory check when NiTE's data is not where NiTE looks.
+  bool open(void* openni_device, std::string* error);
+  // Shuts the tracker down (NiTE itself stays initialised until the library goes).
+  void close();
+  bool isOpen() const { return tracker_ != nullptr; }
+
+  // 0 = no smoothing .. 1 = frozen (NiTE's factor).
+  bool setSkeletonSmoothing(float factor, std::string* error);
+
+  // Reads and converts the next frame (see the header comment). `out` is overwritten.
+  bool readFrame(TrackedUsersFrame* out, std::string* error);
+
+  // niteStartSkeletonTracking calls that NiTE refused, for diagnostics.
+  int skeletonStartFailures() const { return skeleton_start_failures_; }
+
+ private:
+  Nite2Library& library_;
+  nite::NiteUserTrackerHandle tracker_ = nullptr;
+  int skeleton_start_failures_ = 0;
+};
+
+}  // namespace skeleton_fusion::driver

@@ -1,0 +1,111 @@
+// Scores one estimator (one row of the evaluation) against ground truth, frame by frame:
+// the paper's Figure 4 measure (fraction of joint estimates within 50, 100, 150 and 200 mm),
+// the error distribution (MPJPE, median, 95th percentile, maximum), left/right swaps, jitter
+// and bone-length stability, overall and per joint.
+//
+// What is counted:
+// - A joint is scored when valid in the truth. Invalid in the estimate (or a frame added by
+//   addMissing) it is a miss: beyond every threshold, so in the fractions' denominator, but
+//   left out of MPJPE, median, p95 and max, which describe the estimates that exist.
+// - Percentiles interpolate linearly between order statistics (rank p * (n - 1), numpy's
+//   default): errors 10, 20, ..., 100 mm have median 55 mm and p95 95.5 mm.
+// - Swaps, frame criterion (AccuracyFigures::swaps of the overall figures): a frame is swapped
+//   when meanJointDistance(estimate, mirrored(truth)) + swap_margin <
+//   meanJointDistance(estimate, truth), i.e. the estimate is clearly nearer the truth with
+//   left and right exchanged. The margin keeps noise from counting swaps when left and right
+//   lie close together (a side view).
+// - Swaps, joint criterion (per-joint figures): a lateral joint j (mirroredJoint(j) != j),
+//   valid in the estimate and with j and its twin valid in the truth, is swapped when
+//   |estimate_j - truth_twin| + swap_margin < |estimate_j - truth_j|. Head, neck and torso
+//   never swap.
+// - Jitter: the mean magnitude of each joint's acceleration (m/s^2), by second differences
+//   over three consecutive estimates with their real spacing
+//   (a = 2 ((p2 - p1) / dt2 - (p1 - p0) / dt1) / (dt1 + dt2), exact for a parabola). Consecutive
+//   means added one after the other by add(); addMissing() breaks the chain (the estimator
+//   lost the person). A triple is skipped when a spacing is not in (0, max_jitter_gap], and
+//   per joint when the joint is invalid in one of the three. Overall: the mean over every
+//   joint's samples.
+// - Bone length: for each of the 14 core::skeletonBones(), the standard deviation (population
+//   form, divided by n) of its length over the estimates in which both ends are valid (bones
+//   seen fewer than twice are left out). Overall: the mean over the bones; per joint: the mean
+//   over the bones that end at that joint.
+// A figure without data is NaN (fractions when nothing was scored, too).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "skeleton_fusion/core/joint_error_stats.h"
+#include "skeleton_fusion/core/skeleton_model.h"
+
+namespace skeleton_fusion::eval {
+
+struct AccuracyOptions {
+  double swap_margin = 0.05;     // m, see the swap criteria above (>= 0)
+  double max_jitter_gap = 0.1;   // s, largest spacing of consecutive estimates used for jitter
+};
+
+// The figures of one joint or of all joints together. Distances in metres.
+struct AccuracyFigures {
+  long count = 0;   // truth joints scored, estimated or missed: the fractions' denominator
+  long misses = 0;  // of those, the ones without an estimate
+  // Fraction of `count` within each of core::kErrorThresholds (cumulative).
+  std::array<double, core::kErrorThresholds.size()> within{};
+  double mpjpe = 0.0;  // mean error over the existing estimates
+  double median = 0.0;
+  double p95 = 0.0;
+  double max = 0.0;
+  long swaps = 0;        // overall: swapped frames; per joint: swapped joint estimates
+  double jitter = 0.0;   // m/s^2
+  double bone_std = 0.0;
+};
+
+struct AccuracySummary {
+  long frames = 0;          // add() and addMissing() calls
+  long missing_frames = 0;  // addMissing() calls
+  AccuracyFigures overall;
+  std::array<AccuracyFigures, core::kJointCount> per_joint;
+};
+
+class AccuracyAccumulator {
+ public:
+  explicit AccuracyAccumulator(const AccuracyOptions& options = AccuracyOptions());
+
+  // One frame at `stamp` (s; only jitter uses it) in which the estimator gave `estimate`.
+  void add(double stamp, const core::Skeleton& estimate, const core::Skeleton& truth);
+  // One frame in which the estimator gave nothing: every true joint is a miss.
+  void addMissing(double stamp, const core::Skeleton& truth);
+
+  AccuracySummary summary() const;
+  const AccuracyOptions& options() const { return options_; }
+
+ private:
+  struct RunningVariance {  // Welford's update, stable over long runs
+    long count = 0;
+    double mean = 0.0;
+    double sum_squared_deviations = 0.0;
+    void add(double value);
+    double populationStd() const;
+  };
+  struct StampedEstimate {
+    double stamp;
+    core::Skeleton skeleton;
+  };
+
+  void addAcceleration(const StampedEstimate& newest);
+
+  AccuracyOptions options_;
+  long frames_ = 0;
+  long missing_frames_ = 0;
+  std::array<std::vector<double>, core::kJointCount> errors_;  // existing estimates only
+  std::array<long, core::kJointCount> misses_{};
+  long swapped_frames_ = 0;
+  std::array<long, core::kJointCount> swapped_joints_{};
+  std::array<double, core::kJointCount> acceleration_sum_{};
+  std::array<long, core::kJointCount> acceleration_count_{};
+  std::vector<StampedEstimate> previous_;  // the last (up to) two estimates, oldest first
+  std::vector<RunningVariance> bone_lengths_;  // one per core::skeletonBones()
+};
+
+}  // namespace skeleton_fusion::eval

@@ -1,0 +1,41 @@
+// The evaluation's results as text: a fixed-width table for people, JSON and CSV for scripts.
+// One row per estimator (fusion variants, single sensors, the best-sensor oracle...).
+//
+// Units: the table shows fractions in % and distances in mm; JSON and CSV give fractions in
+// 0..1, distances in mm, jitter in m/s^2. A figure without data (NaN) is "-" in the table,
+// null in JSON and an empty field in CSV. "swaps" is swapped frames on an overall line and
+// swapped joint estimates on a per-joint one (see accuracy_metrics.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "skeleton_fusion/eval/accuracy_metrics.h"
+
+namespace skeleton_fusion::eval {
+
+struct ReportRow {
+  std::string name;
+  AccuracySummary summary;
+};
+
+// Header, then one line per row (overall figures), columns aligned:
+// name, within 50/100/150/200 mm (%), MPJPE, median, p95, max (mm), swaps, jitter (m/s^2),
+// bone std (mm).
+std::string reportTable(const std::vector<ReportRow>& rows);
+
+// {"rows": [{"name": ..., "within_mm": {"50": f, "100": f, "150": f, "200": f},
+//   "mpjpe_mm": x, "median_mm": x, "p95_mm": x, "max_mm": x, "swaps": n, "jitter": x,
+//   "bone_std_mm": x, "count": n, "misses": n,
+//   "per_joint": {"head": {the same keys but per_joint}, ... the 15 joints}}, ...],
+//  "latency_s": x, "frames": n}
+// latency_s may be NaN (not estimated): null.
+std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames);
+
+// Header line, then per row one line with joint "all" and one per joint (in joint order):
+// name,joint,within_50,within_100,within_150,within_200,mpjpe_mm,median_mm,p95_mm,max_mm,
+// swaps,jitter,bone_std_mm,count,misses
+// A name holding a comma, quote or line break is quoted (RFC 4180).
+std::string reportCsv(const std::vector<ReportRow>& rows);
+
+}  // namespace skeleton_fusion::eval

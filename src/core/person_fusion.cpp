@@ -1,0 +1,44 @@
+#include "skeleton_fusion/core/person_fusion.h"
+
+#include <stdexcept>
+
+namespace skeleton_fusion::core {
+
+PersonFusion::PersonFusion(const FusionParams& params) : params_(params) {
+  tracks_.push_back({1, std::make_unique<FusionEngine>(params)});
+}
+
+std::vector<std::vector<SensorInput>> PersonFusion::associate(
+    const std::vector<SensorInput>& inputs) {
+  return {inputs};  // one person: everything any sensor sees is track 1
+}
+
+std::vector<PersonEstimate> PersonFusion::process(double stamp,
+                                                  const std::vector<SensorInput>& inputs) {
+  const std::vector<std::vector<SensorInput>> per_track = associate(inputs);
+  std::vector<PersonEstimate> estimates;
+  for (size_t t = 0; t < tracks_.size() && t < per_track.size(); ++t) {
+    estimates.push_back({tracks_[t].id, tracks_[t].engine->process(stamp, per_track[t])});
+  }
+  return estimates;
+}
+
+void PersonFusion::setParams(const FusionParams& params) {
+  const std::string error = params.validationError();
+  if (!error.empty()) throw std::invalid_argument(error);
+  const bool restart = params.method != params_.method || params.window != params_.window;
+  for (Track& track : tracks_) {
+    if (restart) {
+      track.engine = std::make_unique<FusionEngine>(params);
+    } else {
+      track.engine->setParams(params);
+    }
+  }
+  params_ = params;
+}
+
+void PersonFusion::reset() {
+  for (Track& track : tracks_) track.engine->reset();
+}
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,206 @@
+#include "skeleton_fusion/eval/evaluation_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <locale>
+#include <sstream>
+
+namespace skeleton_fusion::eval {
+
+namespace {
+constexpr double kMillimetresPerMetre = 1000.0;
+
+// A stream that writes "1.5" whatever the process's locale.
+std::ostringstream classicStream() {
+  std::ostringstream stream;
+  stream.imbue(std::locale::classic());
+  return stream;
+}
+
+// Shortest faithful-enough form for scripts (10 significant digits); `missing` for NaN/inf.
+std::string number(double value, const std::string& missing) {
+  if (!std::isfinite(value)) return missing;
+  std::ostringstream stream = classicStream();
+  stream << std::setprecision(10) << value;
+  return stream.str();
+}
+
+// "50", "100", ... from core::kErrorThresholds.
+std::string thresholdMillimetres(size_t level) {
+  return std::to_string(std::lround(core::kErrorThresholds[level] * kMillimetresPerMetre));
+}
+
+std::string jsonString(const std::string& text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    switch (c) {
+      case '"': quoted += "\\\""; break;
+      case '\\': quoted += "\\\\"; break;
+      case '\b': quoted += "\\b"; break;
+      case '\f': quoted += "\\f"; break;
+      case '\n': quoted += "\\n"; break;
+      case '\r': quoted += "\\r"; break;
+      case '\t': quoted += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          static const char kHex[] = "0123456789abcdef";
+          quoted += "\\u00";
+          quoted += kHex[(c >> 4) & 0xf];
+          quoted += kHex[c & 0xf];
+        } else {
+          quoted += c;  // UTF-8 bytes pass through
+        }
+    }
+  }
+  return quoted + "\"";
+}
+
+std::string jsonNumber(double value) { return number(value, "null"); }
+
+// The keys shared by a row and its joints, without braces.
+std::string jsonFigures(const AccuracyFigures& figures) {
+  std::string json = "\"within_mm\": {";
+  for (size_t level = 0; level < core::kErrorThresholds.size(); ++level) {
+    if (level > 0) json += ", ";
+    json += "\"" + thresholdMillimetres(level) + "\": " + jsonNumber(figures.within[level]);
+  }
+  json += "}";
+  json += ", \"mpjpe_mm\": " + jsonNumber(figures.mpjpe * kMillimetresPerMetre);
+  json += ", \"median_mm\": " + jsonNumber(figures.median * kMillimetresPerMetre);
+  json += ", \"p95_mm\": " + jsonNumber(figures.p95 * kMillimetresPerMetre);
+  json += ", \"max_mm\": " + jsonNumber(figures.max * kMillimetresPerMetre);
+  json += ", \"swaps\": " + std::to_string(figures.swaps);
+  json += ", \"jitter\": " + jsonNumber(figures.jitter);
+  json += ", \"bone_std_mm\": " + jsonNumber(figures.bone_std * kMillimetresPerMetre);
+  json += ", \"count\": " + std::to_string(figures.count);
+  json += ", \"misses\": " + std::to_string(figures.misses);
+  return json;
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string csvLine(const std::string& name, const std::string& joint,
+                    const AccuracyFigures& figures) {
+  const auto field = [](double value) { return number(value, ""); };
+  std::string line = csvField(name) + "," + joint;
+  for (double fraction : figures.within) line += "," + field(fraction);
+  line += "," + field(figures.mpjpe * kMillimetresPerMetre);
+  line += "," + field(figures.median * kMillimetresPerMetre);
+  line += "," + field(figures.p95 * kMillimetresPerMetre);
+  line += "," + field(figures.max * kMillimetresPerMetre);
+  line += "," + std::to_string(figures.swaps);
+  line += "," + field(figures.jitter);
+  line += "," + field(figures.bone_std * kMillimetresPerMetre);
+  line += "," + std::to_string(figures.count);
+  line += "," + std::to_string(figures.misses);
+  return line + "\n";
+}
+
+// One decimal, right-aligned in `width`; "-" without data.
+std::string tableCell(double value, int width) {
+  std::ostringstream stream = classicStream();
+  stream << std::setw(width);
+  if (std::isfinite(value)) {
+    stream << std::fixed << std::setprecision(1) << value;
+  } else {
+    stream << "-";
+  }
+  return stream.str();
+}
+
+std::string tableCell(const std::string& text, int width) {
+  std::ostringstream stream;
+  stream << std::setw(width) << text;
+  return stream.str();
+}
+}  // namespace
+
+std::string reportTable(const std::vector<ReportRow>& rows) {
+  std::vector<std::string> headers;
+  for (size_t level = 0; level < core::kErrorThresholds.size(); ++level) {
+    headers.push_back("<=" + thresholdMillimetres(level) + "mm%");
+  }
+  for (const char* header : {"mpjpe_mm", "median_mm", "p95_mm", "max_mm", "swaps",
+                             "jitter_m/s2", "bone_std_mm"}) {
+    headers.push_back(header);
+  }
+  // Control characters would break the alignment (and the terminal): shown as spaces.
+  std::vector<std::string> names;
+  size_t name_width = 4;
+  for (const ReportRow& row : rows) {
+    std::string name = row.name;
+    std::replace_if(name.begin(), name.end(),
+                    [](char c) { return static_cast<unsigned char>(c) < 0x20; }, ' ');
+    name_width = std::max(name_width, name.size());
+    names.push_back(name);
+  }
+
+  std::ostringstream table;
+  table << std::left << std::setw(static_cast<int>(name_width)) << "name" << std::right;
+  for (const std::string& header : headers) {
+    table << "  " << tableCell(header, static_cast<int>(std::max<size_t>(header.size(), 6)));
+  }
+  table << "\n";
+  for (size_t index = 0; index < rows.size(); ++index) {
+    const AccuracyFigures& figures = rows[index].summary.overall;
+    std::vector<std::string> cells;
+    size_t column = 0;
+    const auto width = [&headers, &column]() {
+      return static_cast<int>(std::max<size_t>(headers[column++].size(), 6));
+    };
+    for (double fraction : figures.within) cells.push_back(tableCell(100.0 * fraction, width()));
+    for (double metres : {figures.mpjpe, figures.median, figures.p95, figures.max}) {
+      cells.push_back(tableCell(metres * kMillimetresPerMetre, width()));
+    }
+    cells.push_back(tableCell(std::to_string(figures.swaps), width()));
+    cells.push_back(tableCell(figures.jitter, width()));
+    cells.push_back(tableCell(figures.bone_std * kMillimetresPerMetre, width()));
+
+    table << std::left << std::setw(static_cast<int>(name_width)) << names[index] << std::right;
+    for (const std::string& cell : cells) table << "  " << cell;
+    table << "\n";
+  }
+  return table.str();
+}
+
+std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames) {
+  std::string json = "{\"rows\": [";
+  for (size_t index = 0; index < rows.size(); ++index) {
+    const AccuracySummary& summary = rows[index].summary;
+    if (index > 0) json += ", ";
+    json += "{\"name\": " + jsonString(rows[index].name) + ", " + jsonFigures(summary.overall);
+    json += ", \"per_joint\": {";
+    for (int joint = 0; joint < core::kJointCount; ++joint) {
+      if (joint > 0) json += ", ";
+      json += jsonString(core::jointName(joint)) + ": {" +
+              jsonFigures(summary.per_joint[joint]) + "}";
+    }
+    json += "}}";
+  }
+  json += "], \"latency_s\": " + jsonNumber(latency_s);
+  json += ", \"frames\": " + std::to_string(frames) + "}";
+  return json;
+}
+
+std::string reportCsv(const std::vector<ReportRow>& rows) {
+  std::string csv = "name,joint";
+  for (size_t level = 0; level < core::kErrorThresholds.size(); ++level) {
+    csv += ",within_" + thresholdMillimetres(level);
+  }
+  csv += ",mpjpe_mm,median_mm,p95_mm,max_mm,swaps,jitter,bone_std_mm,count,misses\n";
+  for (const ReportRow& row : rows) {
+    csv += csvLine(row.name, "all", row.summary.overall);
+    for (int joint = 0; joint < core::kJointCount; ++joint) {
+      csv += csvLine(row.name, core::jointName(joint), row.summary.per_joint[joint]);
+    }
+  }
+  return csv;
+}
+
+}  // namespace skeleton_fusion::eval
