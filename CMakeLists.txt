@@ -22,7 +22,7 @@ generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_ros
+  LIBRARIES skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_driver skeleton_fusion_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs sensor_msgs geometry_msgs message_runtime
     diagnostic_updater dynamic_reconfigure
   DEPENDS EIGEN3)
@@ -65,6 +65,14 @@ add_library(skeleton_fusion_sim
   src/sim/simulation_spec.cpp)
 target_include_directories(skeleton_fusion_sim SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(skeleton_fusion_sim skeleton_fusion_core ${YAML_CPP_LIBRARIES})
+
+# --- Driver core: ROS-free (NiTE2 loaded at run time with dlopen; depth-only segmentation). --
+add_library(skeleton_fusion_driver
+  src/driver/depth_user_segmenter.cpp
+  src/driver/device_clock.cpp
+  src/driver/nite2_library.cpp
+  src/driver/nite2_user_tracker.cpp)
+target_link_libraries(skeleton_fusion_driver skeleton_fusion_core ${CMAKE_DL_LIBS})
 
 # --- ROS layer: message conversions (the nodelets of later issues build on it). -------------
 add_library(skeleton_fusion_ros
@@ -116,7 +124,7 @@ else()
   message(WARNING "Google Benchmark (libbenchmark-dev) not found: bench_fusion is not built")
 endif()
 
-install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_ros
+install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_driver skeleton_fusion_ros
   skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fuse_bag fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -145,6 +153,20 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${sim_test} PRIVATE
       SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
+  # Driver core unit tests: no master, no device. A test double of NiTE2's C API, built as
+  # libNiTE2.so in a directory of its own, is loaded through the real run-time loading path.
+  add_library(fake_nite2 SHARED test/driver/fake_nite2.cpp)
+  target_include_directories(fake_nite2 PRIVATE include)
+  set_target_properties(fake_nite2 PROPERTIES OUTPUT_NAME NiTE2
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_nite2)
+  foreach(driver_test test_depth_user_segmenter test_device_clock test_nite2_library)
+    catkin_add_gtest(${driver_test} test/driver/${driver_test}.cpp)
+    target_link_libraries(${driver_test} skeleton_fusion_driver gtest_main)
+  endforeach()
+  add_dependencies(test_nite2_library fake_nite2)
+  target_compile_definitions(test_nite2_library PRIVATE
+    FAKE_NITE2_PATH="$<TARGET_FILE:fake_nite2>")
+
   # ROS layer unit test (message types, no master).
   catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)
   target_link_libraries(test_conversions skeleton_fusion_ros gtest_main)

@@ -53,7 +53,9 @@ void addFileOrDirectory(std::vector<std::string>* paths, const std::string& loca
     return;
   }
   addUnique(paths, joinPath(location, kNite2LibraryFileName));
-  if (may_be_sdk_root) addUnique(paths, joinPath(joinPath(location, "Redist"), kNite2LibraryFileName));
+  if (may_be_sdk_root) {
+    addUnique(paths, joinPath(joinPath(location, "Redist"), kNite2LibraryFileName));
+  }
 }
 
 const char* lastDlerror(const char* fallback) {

@@ -53,11 +53,14 @@ class Room {
     for (int y = 0; y < height; ++y) {
       for (int x = 0; x < width; ++x) {
         int z = wall_mm;
-        if (floor && y >= floor_top) z = wall_mm - (wall_mm - 1200) * (y - floor_top) / (height - floor_top);
+        if (floor && y >= floor_top) {
+          z = wall_mm - (wall_mm - 1200) * (y - floor_top) / (height - floor_top);
+        }
         z += noise(random_);
         if ((x * 7 + y * 13) % 53 == 0) z = 0;  // never reads
         for (const Box& fixture : fixtures) {
-          if (fixture.contains(x, y)) z = fixture.depth_mm == 0 ? 0 : fixture.depth_mm + noise(random_);
+          if (!fixture.contains(x, y)) continue;
+          z = fixture.depth_mm == 0 ? 0 : fixture.depth_mm + noise(random_);
         }
         for (const Box& person : people) {
           if (person.contains(x, y)) z = person.depth_mm + person_noise(random_);
@@ -402,7 +405,8 @@ TEST(DepthUserSegmenterParams, InvalidValuesNameTheKeyAndTheValue) {
   };
   const Case cases[] = {
       {[](DepthUserSegmenterParams& p) { p.learning_frames = 0; }, "learning_frames", "0"},
-      {[](DepthUserSegmenterParams& p) { p.foreground_threshold_mm = -5; }, "foreground_threshold_mm", "-5"},
+      {[](DepthUserSegmenterParams& p) { p.foreground_threshold_mm = -5; },
+       "foreground_threshold_mm", "-5"},
       {[](DepthUserSegmenterParams& p) { p.foreground_threshold_per_m2_mm = -1; },
        "foreground_threshold_per_m2_mm", "-1"},
       {[](DepthUserSegmenterParams& p) { p.min_user_pixels = 0; }, "min_user_pixels", "0"},

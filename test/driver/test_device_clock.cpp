@@ -139,6 +139,19 @@ TEST(DeviceClockMapper, ADeviceClockGoingBackResetsOnceAndConvergesAgain) {
   EXPECT_NEAR(filled.mean(), kMedianDelay, 0.002);
 }
 
+TEST(DeviceClockMapper, ADeviceClockGoingBackLessThanTheThresholdResetsToo) {
+  DeviceClockMapper mapper;
+  Delays delays;
+  run(mapper, delays, kDeviceStartUs, kHostStart, 100, 0);
+  // Stamps 0.2 s back: the offset moves by less than reset_threshold_s, but the clock went back.
+  const uint64_t device_back = kDeviceStartUs + 100 * kFramePeriodUs - 200000;
+  const double host_now = kHostStart + 100 * kFramePeriodUs * 1e-6;
+  const ErrorStats after = run(mapper, delays, device_back, host_now, 100, 31);
+  EXPECT_EQ(mapper.resets(), 1);
+  EXPECT_GE(after.min(), 0.0);
+  EXPECT_LE(after.max(), 0.020);
+}
+
 TEST(DeviceClockMapper, AJumpOfTheOffsetResetsOnceAndConvergesAgain) {
   DeviceClockMapper mapper;
   Delays delays;

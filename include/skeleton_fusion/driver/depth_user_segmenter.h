@@ -44,7 +44,8 @@ namespace skeleton_fusion::driver {
 
 struct DepthUserSegmenterParams {
   int learning_frames = 30;              // frames with a reading, learnt as the background
-  double foreground_threshold_mm = 150;  // mm; a pixel nearer than its background by more is foreground
+  double foreground_threshold_mm = 150;  // mm; pixels nearer than their background by more are
+                                         // foreground
   double foreground_threshold_per_m2_mm = 10;  // mm per m^2 of background depth: the threshold
                                          // is at least this times depth^2 (160 mm at 4 m, 203 at
                                          // 4.5 m; a PrimeSense disparity step is about 3 mm * z^2)

@@ -12,13 +12,14 @@
 //   4. plain "libNiTE2.so": the dynamic loader's search (LD_LIBRARY_PATH, ld.so.cache).
 //
 // What the caller must provide besides the library:
-//  * NiTE's data: NiTE 2.2 opens "./NiTE2/s.dat" (beside it h.dat, *.ini) relative to the process's
-//    current working directory when a user tracker is created; it fails with "Could not find
-//    data file ./NiTE2/s.dat / current working directory = ..." otherwise. A ROS node's working
-//    directory is ~/.ros, so the caller either starts the node in the SDK's Redist directory
-//    (launch cwd, or a wrapper script), or links/copies Redist/NiTE2 into the working directory.
-//    Changing the working directory from inside a running node is process-wide and racy, so
-//    this code never does it; nite2DataDirectoryCheck only reports.
+//  * NiTE's data: NiTE 2.2 opens "./NiTE2/s.dat" (h.dat and .ini files lie beside it) relative
+//    to the process's current working directory when a user tracker is created, and fails with
+//    "Could not find data file ./NiTE2/s.dat / current working directory = ..." otherwise. A ROS
+//    node runs in ~/.ros (roslaunch cwd="node": the executable's directory), so the caller either
+//    starts the process in the SDK's Redist directory (a wrapper script as launch-prefix), or
+//    links Redist/NiTE2 into the working directory. Changing the working directory inside a
+//    running node is process-wide and racy, so this code never does; nite2DataDirectoryCheck
+//    only reports.
 //  * OpenNI2, initialised by the caller before Nite2Library::initialize(): libNiTE2.so resolves
 //    its own libOpenNI2.so through the loader, which must be the same copy the driver uses
 //    (one OpenNI2 instance owns the device).
