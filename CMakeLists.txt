@@ -15,6 +15,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+pkg_check_modules(OPENNI2 REQUIRED libopenni2)
 
 add_message_files(FILES Skeleton.msg SkeletonArray.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
@@ -22,7 +23,7 @@ generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_driver skeleton_fusion_ros
+  LIBRARIES skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver skeleton_fusion_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs sensor_msgs geometry_msgs message_runtime
     diagnostic_updater dynamic_reconfigure
   DEPENDS EIGEN3)
@@ -66,13 +67,26 @@ add_library(skeleton_fusion_sim
 target_include_directories(skeleton_fusion_sim SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(skeleton_fusion_sim skeleton_fusion_core ${YAML_CPP_LIBRARIES})
 
+# --- Evaluation core: ROS-free. Accuracy against ground truth, the paper's Figure 4 and more. -
+add_library(skeleton_fusion_eval
+  src/eval/truth_track.cpp
+  src/eval/accuracy_metrics.cpp
+  src/eval/best_sensor.cpp
+  src/eval/latency_search.cpp
+  src/eval/evaluation_report.cpp
+  src/eval/evaluation_session.cpp)
+target_link_libraries(skeleton_fusion_eval skeleton_fusion_core)
+
 # --- Driver core: ROS-free (NiTE2 loaded at run time with dlopen; depth-only segmentation). --
 add_library(skeleton_fusion_driver
   src/driver/depth_user_segmenter.cpp
   src/driver/device_clock.cpp
   src/driver/nite2_library.cpp
-  src/driver/nite2_user_tracker.cpp)
-target_link_libraries(skeleton_fusion_driver skeleton_fusion_core ${CMAKE_DL_LIBS})
+  src/driver/nite2_user_tracker.cpp
+  src/driver/openni2_device.cpp)
+target_include_directories(skeleton_fusion_driver SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIRS})
+target_link_libraries(skeleton_fusion_driver skeleton_fusion_core ${OPENNI2_LIBRARIES}
+  ${CMAKE_DL_LIBS})
 
 # --- ROS layer: message conversions (the nodelets of later issues build on it). -------------
 add_library(skeleton_fusion_ros
@@ -124,7 +138,7 @@ else()
   message(WARNING "Google Benchmark (libbenchmark-dev) not found: bench_fusion is not built")
 endif()
 
-install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_driver skeleton_fusion_ros
+install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver skeleton_fusion_ros
   skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fuse_bag fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -153,13 +167,20 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${sim_test} PRIVATE
       SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
+  # Evaluation core unit tests: hand-made sequences with known answers.
+  foreach(eval_test test_truth_track test_accuracy_metrics test_best_sensor test_latency_search
+      test_evaluation_report test_evaluation_session)
+    catkin_add_gtest(${eval_test} test/eval/${eval_test}.cpp)
+    target_link_libraries(${eval_test} skeleton_fusion_eval gtest_main)
+  endforeach()
   # Driver core unit tests: no master, no device. A test double of NiTE2's C API, built as
   # libNiTE2.so in a directory of its own, is loaded through the real run-time loading path.
   add_library(fake_nite2 SHARED test/driver/fake_nite2.cpp)
   target_include_directories(fake_nite2 PRIVATE include)
   set_target_properties(fake_nite2 PROPERTIES OUTPUT_NAME NiTE2
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_nite2)
-  foreach(driver_test test_depth_user_segmenter test_device_clock test_nite2_library)
+  foreach(driver_test test_depth_user_segmenter test_device_clock test_nite2_library
+      test_openni2_device)
     catkin_add_gtest(${driver_test} test/driver/${driver_test}.cpp)
     target_link_libraries(${driver_test} skeleton_fusion_driver gtest_main)
   endforeach()

@@ -11,7 +11,7 @@ namespace skeleton_fusion::eval {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double mean(double sum, long count) { return count > 0 ? sum / count : kNaN; }
+double mean(double sum, long count) { return count > 0 ? sum / static_cast<double>(count) : kNaN; }
 
 // Linear interpolation between order statistics at rank p * (n - 1); `sorted` ascending.
 double percentile(const std::vector<double>& sorted, double p) {
@@ -31,7 +31,7 @@ void fillErrorFigures(const std::vector<double>& sorted, long misses, AccuracyFi
     const long within = std::upper_bound(sorted.begin(), sorted.end(),
                                          core::kErrorThresholds[level]) - sorted.begin();
     figures.within[level] =
-        figures.count > 0 ? static_cast<double>(within) / figures.count : kNaN;
+        figures.count > 0 ? static_cast<double>(within) / static_cast<double>(figures.count) : kNaN;
   }
   double sum = 0.0;
   for (double error : sorted) sum += error;
@@ -47,12 +47,12 @@ bool isLateral(int joint) { return core::mirroredJoint(joint) != joint; }
 void AccuracyAccumulator::RunningVariance::add(double value) {
   ++count;
   const double deviation = value - mean;
-  mean += deviation / count;
+  mean += deviation / static_cast<double>(count);
   sum_squared_deviations += deviation * (value - mean);
 }
 
 double AccuracyAccumulator::RunningVariance::populationStd() const {
-  return count >= 2 ? std::sqrt(sum_squared_deviations / count) : kNaN;
+  return count >= 2 ? std::sqrt(sum_squared_deviations / static_cast<double>(count)) : kNaN;
 }
 
 AccuracyAccumulator::AccuracyAccumulator(const AccuracyOptions& options)

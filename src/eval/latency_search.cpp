@@ -31,8 +31,9 @@ LatencyEstimate scoreLatency(const std::vector<const StampedSkeleton*>& selected
     joints += frame_joints;
     frames += frame_joints > 0 ? 1 : 0;
   }
-  const double error = frames >= min_matched_frames && joints > 0 ? distance_sum / joints
-                                                                  : kInfinity;
+  const double error = frames >= min_matched_frames && joints > 0
+                           ? distance_sum / static_cast<double>(joints)
+                           : kInfinity;
   return LatencyEstimate{latency, error, frames};
 }
 }  // namespace
@@ -78,7 +79,7 @@ std::optional<LatencyEstimate> estimateLatency(const std::vector<StampedSkeleton
       std::floor((params.max_latency - params.min_latency) / params.step + 1e-9));
   std::vector<double> grid;
   for (long index = 0; index <= steps; ++index) {
-    grid.push_back(params.min_latency + index * params.step);
+    grid.push_back(params.min_latency + static_cast<double>(index) * params.step);
   }
   // max_latency itself too when the range is not a whole number of steps.
   if (params.max_latency - grid.back() > 1e-9 * params.step) grid.push_back(params.max_latency);

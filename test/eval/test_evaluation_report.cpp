@@ -124,7 +124,8 @@ TEST(EvaluationReport, JsonHasTheExactKeysAndValues) {
 }
 
 TEST(EvaluationReport, JsonWithoutRowsOrLatencyIsStillValid) {
-  EXPECT_EQ(eval::reportJson({}, std::nan(""), 0), "{\"rows\": [], \"latency_s\": null, \"frames\": 0}");
+  EXPECT_EQ(eval::reportJson({}, std::nan(""), 0),
+            "{\"rows\": [], \"latency_s\": null, \"frames\": 0}");
 }
 
 TEST(EvaluationReport, CsvHasALinePerRowAndJointWithFifteenColumns) {

@@ -84,7 +84,7 @@ TEST(LatencySearch, FindsEstimatesStamped70MillisecondsLate) {
   // The mean length of the noise alone (5 mm per axis) is 1.6 * 5 = 8 mm.
   EXPECT_LT(found->mean_error, 0.010);
   // Estimates whose window [t - 0.5, t + 0.5] lies in the 10 s truth: t in [0.5, 9.5].
-  EXPECT_NEAR(found->matched_frames, 9.0 * 30.0, 2.0);
+  EXPECT_NEAR(static_cast<double>(found->matched_frames), 9.0 * 30.0, 2.0);
 }
 
 TEST(LatencySearch, EstimatesStampedEarlyGiveANegativeLatency) {

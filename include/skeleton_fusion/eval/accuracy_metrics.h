@@ -33,7 +33,6 @@
 #pragma once
 
 #include <array>
-#include <optional>
 #include <vector>
 
 #include "skeleton_fusion/core/joint_error_stats.h"

@@ -27,7 +27,7 @@ std::string reportTable(const std::vector<ReportRow>& rows);
 // {"rows": [{"name": ..., "within_mm": {"50": f, "100": f, "150": f, "200": f},
 //   "mpjpe_mm": x, "median_mm": x, "p95_mm": x, "max_mm": x, "swaps": n, "jitter": x,
 //   "bone_std_mm": x, "count": n, "misses": n,
-//   "per_joint": {"head": {the same keys but per_joint}, ... the 15 joints}}, ...],
+//   "per_joint": {"head": {the row's keys but name and per_joint}, ... the 15 joints}}, ...],
 //  "latency_s": x, "frames": n}
 // latency_s may be NaN (not estimated): null.
 std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames);

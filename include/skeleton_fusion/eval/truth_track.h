@@ -11,6 +11,7 @@
 // Memory grows with the track (offline evaluation); lookups are O(log n).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
