@@ -97,13 +97,14 @@ add_library(skeleton_fusion_ros
   src/ros/simulator_ros.cpp
   src/ros/fusion_params_io.cpp
   src/ros/bag_fusion.cpp
+  src/ros/bag_evaluation.cpp
   src/ros/fusion_ros.cpp)
 target_compile_definitions(skeleton_fusion_ros PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(skeleton_fusion_ros PUBLIC include)
 target_include_directories(skeleton_fusion_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(skeleton_fusion_ros skeleton_fusion_core skeleton_fusion_sim
-  ${catkin_LIBRARIES})
+  skeleton_fusion_eval ${catkin_LIBRARIES})
 
 # --- Nodelets (ten lines each) and node wrappers ----------------------------------------------
 add_library(skeleton_fusion_nodelets
@@ -125,6 +126,10 @@ add_executable(fuse_bag src/tools/fuse_bag.cpp)
 target_link_libraries(fuse_bag skeleton_fusion_ros)
 target_compile_definitions(fuse_bag PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_executable(evaluate src/tools/evaluate.cpp)
+target_link_libraries(evaluate skeleton_fusion_ros)
+target_compile_definitions(evaluate PRIVATE
+  SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(simulate_rig src/tools/simulate_rig.cpp)
 target_link_libraries(simulate_rig skeleton_fusion_ros)
 target_compile_definitions(simulate_rig PRIVATE
@@ -139,7 +144,7 @@ else()
 endif()
 
 install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver skeleton_fusion_ros
-  skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fuse_bag fusion_demo
+  skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fuse_bag evaluate fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -199,6 +204,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_bag_fusion test/ros/test_bag_fusion.cpp)
   target_link_libraries(test_bag_fusion skeleton_fusion_ros gtest_main)
   target_compile_definitions(test_bag_fusion PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  catkin_add_gtest(test_bag_evaluation test/ros/test_bag_evaluation.cpp)
+  target_link_libraries(test_bag_evaluation skeleton_fusion_ros gtest_main)
+  target_compile_definitions(test_bag_evaluation PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   # Every launch file parses and names what it runs (roslaunch-check).

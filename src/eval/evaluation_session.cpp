@@ -30,15 +30,33 @@ void EvaluationSession::addTruth(double stamp, const core::Skeleton& truth) {
   truth_.append(stamp, truth);
 }
 
-void EvaluationSession::addEstimate(const std::string& stream, bool is_sensor, double stamp,
+EvaluationSession::Stream& EvaluationSession::stream(const std::string& name, bool is_sensor) {
+  auto found = stream_index_.find(name);
+  if (found != stream_index_.end()) return streams_[found->second];
+  // Undeclared sensors go in name order among the sensors; anything else at the end.
+  size_t position = streams_.size();
+  if (is_sensor && !declared_) {
+    position = 0;
+    while (position < streams_.size() && streams_[position].is_sensor &&
+           streams_[position].name < name) {
+      ++position;
+    }
+  }
+  streams_.insert(streams_.begin() + position, Stream{name, is_sensor, {}});
+  stream_index_.clear();
+  for (size_t s = 0; s < streams_.size(); ++s) stream_index_[streams_[s].name] = s;
+  return streams_[position];
+}
+
+void EvaluationSession::declareStream(const std::string& name, bool is_sensor) {
+  declared_ = true;
+  stream(name, is_sensor);
+}
+
+void EvaluationSession::addEstimate(const std::string& name, bool is_sensor, double stamp,
                                     const core::Skeleton* skeleton) {
   if (!std::isfinite(stamp)) return;
-  auto found = stream_index_.find(stream);
-  if (found == stream_index_.end()) {
-    found = stream_index_.emplace(stream, streams_.size()).first;
-    streams_.push_back({stream, is_sensor, {}});
-  }
-  std::vector<Estimate>& estimates = streams_[found->second].estimates;
+  std::vector<Estimate>& estimates = stream(name, is_sensor).estimates;
   if (estimates.size() >= options_.max_estimates_per_stream) {
     estimates.erase(estimates.begin(), estimates.begin() + estimates.size() / 10);
   }

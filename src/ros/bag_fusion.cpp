@@ -113,9 +113,9 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
       for (const core::PersonEstimate& estimate : methods[m].fusion->process(group.stamp, inputs)) {
         if (estimate.output.valid) fused.skeletons.push_back(toMsg(estimate.output.skeleton, estimate.track_id));
       }
-      if (fused.skeletons.empty()) continue;
+      // An empty array says "nobody fused at this instant": the evaluation counts it a miss.
       output.write(methods[m].topic, fused.header.stamp, fused);
-      if (m == 0) ++summary.fused;
+      if (m == 0 && !fused.skeletons.empty()) ++summary.fused;
     }
   };
 

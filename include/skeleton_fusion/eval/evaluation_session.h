@@ -30,7 +30,7 @@ struct EvaluationOptions {
 };
 
 struct EvaluationResult {
-  std::vector<ReportRow> rows;  // sensors (first seen first), best_sensor, then the others
+  std::vector<ReportRow> rows;  // sensors, best_sensor, then the others (see declareStream)
   double latency = 0.0;         // s, used to score (estimated or fixed)
   bool latency_estimated = false;
   long frames = 0;              // instants scored in the best_sensor row (or the first row)
@@ -41,6 +41,9 @@ class EvaluationSession {
   // Throws std::invalid_argument naming a bad option.
   explicit EvaluationSession(const EvaluationOptions& options = EvaluationOptions());
 
+  // Fixes a stream's place among the rows before its first estimate (otherwise: sensors in
+  // name order, the others in the order first seen).
+  void declareStream(const std::string& stream, bool is_sensor);
   void addTruth(double stamp, const core::Skeleton& truth);
   // `skeleton` null: the stream gave no estimate at that instant (a miss). A sensor stream's
   // rows take part in best_sensor and in the latency estimate.
@@ -63,12 +66,14 @@ class EvaluationSession {
     std::vector<Estimate> estimates;
   };
 
+  Stream& stream(const std::string& name, bool is_sensor);
   double latency(bool* estimated) const;
   ReportRow bestSensorRow(double latency, long* frames) const;
 
   EvaluationOptions options_;
   TruthTrack truth_;
-  std::vector<Stream> streams_;
+  std::vector<Stream> streams_;  // in row order
+  bool declared_ = false;        // declareStream() fixed the order
   std::map<std::string, size_t> stream_index_;
 };
 

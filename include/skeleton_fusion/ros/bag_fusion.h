@@ -32,7 +32,8 @@ struct BagFusionSummary {
   long no_transform = 0;     // captures without a transform to the world frame
   long bad_captures = 0;     // captures refused (bad encoding, camera_info with zeros)
   long groups = 0;
-  long fused = 0;            // fused skeletons written for the main method
+  long fused = 0;            // groups with a fused skeleton for the main method (the others
+                             // are written as empty arrays)
   double bag_seconds = 0.0;  // span of the input
 };
 

@@ -1,0 +1,38 @@
+// Offline evaluation of a bag (typically the output of fuse_bag, which copies the ground truth
+// and the sensors' skeletons next to the fused ones): every SkeletonArray topic is a row.
+//   <sensor>/skeletons          a sensor's raw skeleton, moved to the world frame through the
+//                               bag's /tf_static and /tf at its stamp; row "<sensor>"
+//   /fusion/skeletons           the fusion's main method; row "fusion"
+//   /fusion/<method>/skeletons  each extra method of fuse_bag; row "<method>"
+// plus the oracle row "best_sensor". An empty SkeletonArray is a frame without an estimate (a
+// miss); of several skeletons the one with the lowest user id is scored (one person).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "skeleton_fusion/eval/evaluation_session.h"
+
+namespace skeleton_fusion {
+
+struct BagEvaluationOptions {
+  std::string bag;
+  std::string truth_topic = "/mocap/skeletons";
+  std::string world_frame = "world";
+  eval::EvaluationOptions evaluation;
+};
+
+struct BagEvaluation {
+  eval::EvaluationResult result;
+  long truth_messages = 0;
+  long estimate_messages = 0;
+  long no_transform = 0;  // sensor skeletons without a transform to the world frame
+};
+
+// Throws std::exception subclasses naming the bag, topic or value at fault (no truth topic,
+// nothing to evaluate).
+BagEvaluation evaluateBag(const BagEvaluationOptions& options,
+                          const std::function<void(long, long)>& progress = nullptr);
+
+}  // namespace skeleton_fusion

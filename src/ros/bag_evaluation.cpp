@@ -1,0 +1,141 @@
+#include "skeleton_fusion/ros/bag_evaluation.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <tf2/buffer_core.h>
+#include <tf2/exceptions.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/ros/conversions.h"
+
+namespace skeleton_fusion {
+
+namespace {
+
+const std::string kSkeletonsSuffix = "/skeletons";
+
+std::string withoutLeadingSlash(std::string topic) {
+  if (!topic.empty() && topic.front() == '/') topic.erase(0, 1);
+  return topic;
+}
+
+// The row a SkeletonArray topic is, and whether it is a sensor; empty name: not a row.
+std::pair<std::string, bool> rowOf(const std::string& topic, const std::string& truth_topic) {
+  const std::string name = withoutLeadingSlash(topic);
+  if (name == withoutLeadingSlash(truth_topic)) return {"", false};
+  if (name.size() <= kSkeletonsSuffix.size() ||
+      name.compare(name.size() - kSkeletonsSuffix.size(), kSkeletonsSuffix.size(), kSkeletonsSuffix) != 0) {
+    return {"", false};
+  }
+  const std::string stem = name.substr(0, name.size() - kSkeletonsSuffix.size());
+  if (stem == "fusion") return {"fusion", false};
+  if (stem.rfind("fusion/", 0) == 0) return {stem.substr(7), false};
+  if (stem == "mocap") return {"", false};
+  return {stem, true};
+}
+
+// The skeleton of the person scored: the lowest user id.
+const Skeleton* firstPerson(const SkeletonArray& array) {
+  const Skeleton* first = nullptr;
+  for (const Skeleton& skeleton : array.skeletons) {
+    if (!first || skeleton.user_id < first->user_id) first = &skeleton;
+  }
+  return first;
+}
+
+}  // namespace
+
+BagEvaluation evaluateBag(const BagEvaluationOptions& options,
+                          const std::function<void(long, long)>& progress) {
+  rosbag::Bag bag(options.bag, rosbag::bagmode::Read);
+  tf2::BufferCore transforms(ros::Duration(24 * 3600.0));
+  for (const rosbag::MessageInstance& message : rosbag::View(bag, rosbag::TopicQuery("/tf_static"))) {
+    if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
+      for (const auto& transform : tf->transforms) transforms.setTransform(transform, "bag", true);
+    }
+  }
+  for (const rosbag::MessageInstance& message : rosbag::View(bag, rosbag::TopicQuery("/tf"))) {
+    if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
+      for (const auto& transform : tf->transforms) transforms.setTransform(transform, "bag", false);
+    }
+  }
+
+  BagEvaluation evaluation;
+  eval::EvaluationSession session(options.evaluation);
+  rosbag::View view(bag);
+  bool has_truth_topic = false;
+  for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
+    has_truth_topic = has_truth_topic ||
+        withoutLeadingSlash(connection->topic) == withoutLeadingSlash(options.truth_topic);
+  }
+  if (!has_truth_topic) {
+    throw std::invalid_argument(options.bag + ": no ground truth topic " + options.truth_topic);
+  }
+  // Rows in a fixed order: sensors by name, the methods from the baseline up, the main output.
+  std::vector<std::pair<std::string, bool>> rows;
+  for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
+    if (connection->datatype != "skeleton_fusion/SkeletonArray") continue;
+    const auto row = rowOf(connection->topic, options.truth_topic);
+    if (!row.first.empty() && std::find(rows.begin(), rows.end(), row) == rows.end()) {
+      rows.push_back(row);
+    }
+  }
+  const std::vector<std::string>& methods = core::fusionMethodNames();
+  auto rank = [&methods](const std::pair<std::string, bool>& row) {
+    if (row.second) return 0;
+    const auto method = std::find(methods.begin(), methods.end(), row.first);
+    if (method != methods.end()) return 1 + static_cast<int>(method - methods.begin());
+    return row.first == "fusion" ? 100 : 101;
+  };
+  std::sort(rows.begin(), rows.end(), [&rank](const auto& a, const auto& b) {
+    return rank(a) != rank(b) ? rank(a) < rank(b) : a.first < b.first;
+  });
+  for (const auto& row : rows) session.declareStream(row.first, row.second);
+  const long total = static_cast<long>(view.size());
+  long done = 0;
+  for (const rosbag::MessageInstance& message : view) {
+    if (progress && ++done % 2000 == 0) progress(done, total);
+    if (message.getDataType() != "skeleton_fusion/SkeletonArray") continue;
+    const SkeletonArray::ConstPtr array = message.instantiate<SkeletonArray>();
+    if (!array) continue;
+    const double stamp = array->header.stamp.toSec();
+    const Skeleton* person = firstPerson(*array);
+    const std::string& topic = message.getTopic();
+    if (withoutLeadingSlash(topic) == withoutLeadingSlash(options.truth_topic)) {
+      ++evaluation.truth_messages;
+      if (person) session.addTruth(stamp, fromMsg(*person));
+      continue;
+    }
+    const auto [row, is_sensor] = rowOf(topic, options.truth_topic);
+    if (row.empty()) continue;
+    ++evaluation.estimate_messages;
+    if (!person) {
+      session.addEstimate(row, is_sensor, stamp, nullptr);
+      continue;
+    }
+    core::Skeleton skeleton = fromMsg(*person);
+    if (array->header.frame_id != options.world_frame) {
+      try {
+        skeleton = core::transformed(skeleton, fromMsg(transforms.lookupTransform(
+            options.world_frame, array->header.frame_id, array->header.stamp).transform));
+      } catch (const tf2::TransformException&) {
+        ++evaluation.no_transform;
+        continue;
+      }
+    }
+    session.addEstimate(row, is_sensor, stamp, &skeleton);
+  }
+  if (progress) progress(total, total);
+  if (evaluation.estimate_messages == 0) {
+    throw std::invalid_argument(options.bag + ": no <sensor>/skeletons or /fusion/.../skeletons topic to evaluate");
+  }
+  evaluation.result = session.result();
+  return evaluation;
+}
+
+}  // namespace skeleton_fusion

@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <deque>
+
+#include "skeleton_fusion/ros/bag_evaluation.h"
+#include "skeleton_fusion/ros/bag_fusion.h"
+#include "skeleton_fusion/ros/fusion_params_io.h"
+#include "skeleton_fusion/ros/simulation_bag.h"
+#include "truth_error.h"
+
+namespace sf = skeleton_fusion;
+
+namespace {
+
+// A short simulated rig, fused with the main method and kalman0.
+std::string fusedBag() {
+  static const std::string fused = testing::TempDir() + "bag_evaluation_fused.bag";
+  static bool written = false;
+  if (!written) {
+    sf::SimulationBagOptions simulation;
+    simulation.simulation.rig_file = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
+    simulation.simulation.errors_file = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
+    simulation.simulation.motion = "builtin:walk_circle";
+    simulation.simulation.duration = 8.0;
+    simulation.output = testing::TempDir() + "bag_evaluation_input.bag";
+    sf::writeSimulationBag(simulation);
+    sf::BagFusionOptions fusion;
+    fusion.input = simulation.output;
+    fusion.output = fused;
+    fusion.params = sf::loadFusionParamsFile(SKELETON_FUSION_SOURCE_DIR "/config/fusion.yaml");
+    fusion.extra_methods = {"kalman0"};
+    sf::fuseBag(fusion);
+    written = true;
+  }
+  return fused;
+}
+
+const sf::eval::ReportRow& row(const sf::eval::EvaluationResult& result, const std::string& name) {
+  for (const auto& r : result.rows) {
+    if (r.name == name) return r;
+  }
+  throw std::runtime_error("no row " + name);
+}
+
+}  // namespace
+
+TEST(BagEvaluation, EveryTopicIsARowAndTheFusionRowMatchesAnIndependentComputation) {
+  sf::BagEvaluationOptions options;
+  options.bag = fusedBag();
+  options.evaluation.fixed_latency = 0.0;
+  const sf::BagEvaluation evaluation = sf::evaluateBag(options);
+  const sf::eval::EvaluationResult& result = evaluation.result;
+  std::vector<std::string> names;
+  for (const auto& r : result.rows) names.push_back(r.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"xtion1", "xtion2", "xtion3", "best_sensor",
+                                             "kalman0", "fusion"}));
+  EXPECT_EQ(evaluation.no_transform, 0);
+  EXPECT_GT(evaluation.truth_messages, 900);  // 8 s at 120 Hz
+  EXPECT_GT(result.frames, 230);              // 8 s at 30 Hz
+
+  // The MPJPE of /fusion/skeletons by the tests' own interpolation of the truth.
+  rosbag::Bag bag(options.bag, rosbag::bagmode::Read);
+  std::vector<sf::SkeletonArray::ConstPtr> fused;
+  std::deque<sf::SkeletonArray::ConstPtr> truth;
+  for (const rosbag::MessageInstance& message : rosbag::View(bag)) {
+    auto array = message.instantiate<sf::SkeletonArray>();
+    if (!array) continue;
+    if (message.getTopic() == "/fusion/skeletons") fused.push_back(array);
+    if (message.getTopic() == "/mocap/skeletons") truth.push_back(array);
+  }
+  const sf::test::TruthError independent = sf::test::errorAgainstTruth(fused, truth);
+  EXPECT_NEAR(row(result, "fusion").summary.overall.mpjpe, independent.mean, 1e-4);
+
+  // The oracle is at least as good as each sensor at every threshold.
+  for (const char* sensor : {"xtion1", "xtion2", "xtion3"}) {
+    for (size_t t = 0; t < 4; ++t) {
+      EXPECT_GE(row(result, "best_sensor").summary.overall.within[t] + 1e-12,
+                row(result, sensor).summary.overall.within[t])
+          << sensor << " threshold " << t;
+    }
+  }
+}
+
+TEST(BagEvaluation, TheSimulatorsClocksShowNoLatency) {
+  sf::BagEvaluationOptions options;
+  options.bag = fusedBag();
+  options.evaluation.latency_search.min_latency = -0.2;
+  options.evaluation.latency_search.max_latency = 0.2;
+  const sf::BagEvaluation evaluation = sf::evaluateBag(options);
+  EXPECT_TRUE(evaluation.result.latency_estimated);
+  EXPECT_NEAR(evaluation.result.latency, 0.0, 0.01);
+}
+
+TEST(BagEvaluation, AMissingTruthTopicIsNamed) {
+  sf::BagEvaluationOptions options;
+  options.bag = fusedBag();
+  options.truth_topic = "/optitrack/skeletons";
+  try {
+    sf::evaluateBag(options);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("/optitrack/skeletons"), std::string::npos) << error.what();
+  }
+}
