@@ -42,3 +42,7 @@ render_width: 160
 # than the last one (a bag looping) resets everything.
 max_gap: 1.0        # s
 max_jump_back: 1.0  # s
+# With no sensor skeleton at all for longer than max_coast there is no estimate, and the filters
+# start afresh from the sensors that see the person next (a prediction drifts, and would carry
+# a wrong left/right labelling across the gap). Default 0.3 s.
+max_coast: 0.3      # s

@@ -81,6 +81,8 @@ std::string FusionParams::validationError() const {
   } else if (!(max_gap > 0.0) || !(max_jump_back > 0.0)) {
     error << "max_gap " << max_gap << " and max_jump_back " << max_jump_back
           << " must be positive";
+  } else if (!(max_coast >= 0.0) || !std::isfinite(max_coast)) {
+    error << "max_coast " << max_coast << " s must not be negative";
   }
   for (int joint = 0; joint < kJointCount && error.tellp() == 0; ++joint) {
     if (!(joint_speed_sigmas[joint] > 0.0) || !std::isfinite(joint_speed_sigmas[joint])) {
@@ -126,6 +128,7 @@ void FusionEngine::reinitialise() {
   smoother_.reset();
   history_newest_ = -1;
   has_last_output_ = false;
+  has_last_skeleton_stamp_ = false;
 }
 
 void FusionEngine::reset() {
@@ -245,6 +248,18 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
   ++stats_.frames;
 
   sanitise(inputs, &output.warnings);
+  bool any_skeleton = false;
+  for (const SensorState& sensor : sensors_) any_skeleton = any_skeleton || sensor.has_skeleton;
+  if (any_skeleton) {
+    has_last_skeleton_stamp_ = true;
+    last_skeleton_stamp_ = stamp;
+  } else if (!has_last_skeleton_stamp_ || stamp - last_skeleton_stamp_ > params_.max_coast) {
+    if (has_last_skeleton_stamp_) {
+      ++stats_.coasting_stops;
+      reinitialise();  // clears has_last_skeleton_stamp_: counted once per loss
+    }
+    return output;  // nobody has seen the person for a while: no estimate
+  }
 
   // Joints a sensor did not give are filled from the previous estimate, else from the others.
   Skeleton fallback = last_output_;

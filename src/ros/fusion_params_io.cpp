@@ -31,6 +31,7 @@ const std::vector<NumberKey>& numberKeys() {
       {"render_width", true, [](P* p, double v) { p->render_width = static_cast<int>(v); }},
       {"max_gap", false, [](P* p, double v) { p->max_gap = v; }},
       {"max_jump_back", false, [](P* p, double v) { p->max_jump_back = v; }},
+      {"max_coast", false, [](P* p, double v) { p->max_coast = v; }},
       {"kalman/reference_step", false, [](P* p, double v) { p->kalman.reference_step = v; }},
       {"kalman/position_process_noise", false,
        [](P* p, double v) { p->kalman.position_process_noise = v; }},

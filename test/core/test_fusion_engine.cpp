@@ -233,3 +233,28 @@ TEST(FusionEngine, ParametersAreValidatedByName) {
     EXPECT_EQ(fusionMethodName(parseFusionMethod(name)), name);
   }
 }
+
+TEST(FusionEngine, StopsCoastingWhenNoSensorHasSeenThePersonForMaxCoast) {
+  FusionParams params = paramsFor(FusionMethod::kFullMirror);
+  params.max_coast = 0.3;
+  FusionEngine engine(params);
+  int valid_while_lost = 0;
+  for (int f = 0; f < 90; ++f) {
+    const double t = f / 30.0;
+    std::vector<SensorInput> inputs = twoSensorFrame(t, {0.0, 0.0, 0.0});
+    const bool lost = f >= 30 && f < 60;  // masks, but no skeleton from any sensor
+    if (lost) {
+      for (SensorInput& input : inputs) input.has_skeleton = false;
+    }
+    const FusionOutput output = engine.process(t, inputs);
+    if (!lost) {
+      EXPECT_TRUE(output.valid) << "frame " << f;
+      EXPECT_LT(meanJointDistance(output.skeleton, walkingSkeleton(t)), 0.1) << "frame " << f;
+    } else if (output.valid) {
+      ++valid_while_lost;
+    }
+  }
+  // Frames 30..39 are within 0.3 s of the last skeleton (frame 29): the filter predicts.
+  EXPECT_EQ(valid_while_lost, 9);
+  EXPECT_EQ(engine.stats().coasting_stops, 1);
+}

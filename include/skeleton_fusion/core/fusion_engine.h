@@ -44,6 +44,10 @@ struct FusionParams {
   int render_width = 160;  // masks wider than this are shrunk by an integer factor first
   double max_gap = 1.0;        // s; a longer gap between frames re-initialises the state
   double max_jump_back = 1.0;  // s; a stamp this much older than the last resets (bag loop)
+  // s; the longest the fusion goes on with no sensor skeleton at all (the filter predicts over
+  // a dropped frame or two). Beyond it there is no estimate, and the filters start afresh from
+  // the sensors that see the person next, rather than from a prediction that has drifted.
+  double max_coast = 0.3;
 
   // Empty when usable, else what is wrong, naming the value.
   std::string validationError() const;
@@ -73,6 +77,7 @@ struct FusionStats {
   long dropped_stale = 0;          // stamp not after the last one
   long resets = 0;                 // stamp jumped back by more than max_jump_back
   long reinitialisations = 0;      // gap longer than max_gap
+  long coasting_stops = 0;         // no sensor skeleton for longer than max_coast
   long invalid_joints = 0;         // NaN or infinite joints ignored
   long clamped_confidences = 0;    // confidences outside 0..1
   long rejected_masks = 0;         // masks whose size does not match the camera, or bad cameras
@@ -127,6 +132,8 @@ class FusionEngine {
   bool has_last_stamp_ = false;
   double last_stamp_ = 0.0;
   bool has_last_output_ = false;
+  bool has_last_skeleton_stamp_ = false;  // of the last frame in which a sensor gave a skeleton
+  double last_skeleton_stamp_ = 0.0;
   Skeleton last_output_;
   FusionStats stats_;
 
