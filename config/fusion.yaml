@@ -1,6 +1,6 @@
 # skeleton_fusion: parameters of the fusion core (FusionParams in
-# include/skeleton_fusion/core/fusion_engine.h). The fusion nodelet (issue 4) loads this file;
-# fusion_demo takes the same values as flags. Units: metres, seconds.
+# include/skeleton_fusion/core/fusion_engine.h). fusion.launch loads it (params:=FILE), fuse_bag
+# reads it (--params FILE). Units: metres, seconds.
 
 # kalman0 | kalman1 | viterbi_only | full (the paper) | full_mirror (full + mirrored sensor
 # skeletons, and a Kalman filter fed in its own left/right labelling). Default: full_mirror.
@@ -30,7 +30,9 @@ kalman:
   reference_step: 0.05          # s, the paper's 20 Hz
   position_process_noise: 0.1   # m (paper: 100 mm)
   velocity_process_noise: 2.0   # m/s (paper: 100 mm per step)
-  measurement_noise: 0.2        # m (paper: 200 mm)
+  # m (paper: 200 mm). 70 mm measured best for full_mirror on scripts/benchmark_accuracy (all
+  # 13 motions): 200 mm lets swapped and far-off joints into the filter (it averages them).
+  measurement_noise: 0.07
   velocity_decay: 0.8           # per reference step (paper: 0.8)
   gate: 2.0                     # Mahalanobis gate g: 1, 2 or 3 (paper: 2)
 # Kalman hypothesis in the trellis: updated (the filter's estimate) or predicted.
@@ -46,3 +48,11 @@ max_jump_back: 1.0  # s
 # start afresh from the sensors that see the person next (a prediction drifts, and would carry
 # a wrong left/right labelling across the gap). Default 0.3 s.
 max_coast: 0.3      # s
+
+# full_mirror only. NiTE assumes a user who faces it, so a skeleton it mirrors faces its sensor:
+# a sensor skeleton facing more than back_view_angle away from its sensor is a back view in the
+# true left/right labelling. Hypotheses labelled against such a view cost labelling_cost each
+# (the trellis), and a Kalman filter such views keep contradicting is mirrored.
+# back_view_angle: 180 turns it off. Defaults 120 degrees, 50.
+back_view_angle: 120.0  # degrees
+labelling_cost: 50.0

@@ -23,6 +23,12 @@ bool usesKalman1(FusionMethod method) {
          method == FusionMethod::kFullMirror;
 }
 
+// The filter is mirrored once the back views' votes against its labelling (one per view and
+// frame, less one for each in favour, decaying by kRelabelDecay per frame) exceed this:
+// about four frames of one back view against it.
+constexpr double kRelabelEvidence = 3.0;
+constexpr double kRelabelDecay = 0.8;
+
 std::string describe(double value) {
   std::ostringstream text;
   text << value;
@@ -83,6 +89,10 @@ std::string FusionParams::validationError() const {
           << " must be positive";
   } else if (!(max_coast >= 0.0) || !std::isfinite(max_coast)) {
     error << "max_coast " << max_coast << " s must not be negative";
+  } else if (!(back_view_angle >= 90.0 && back_view_angle <= 180.0)) {
+    error << "back_view_angle " << back_view_angle << " degrees must be in 90..180";
+  } else if (!(labelling_cost >= 0.0) || !std::isfinite(labelling_cost)) {
+    error << "labelling_cost " << labelling_cost << " must not be negative";
   }
   for (int joint = 0; joint < kJointCount && error.tellp() == 0; ++joint) {
     if (!(joint_speed_sigmas[joint] > 0.0) || !std::isfinite(joint_speed_sigmas[joint])) {
@@ -129,6 +139,7 @@ void FusionEngine::reinitialise() {
   history_newest_ = -1;
   has_last_output_ = false;
   has_last_skeleton_stamp_ = false;
+  relabel_evidence_ = 0.0;
 }
 
 void FusionEngine::reset() {
@@ -280,6 +291,24 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
       fallback.confidences[joint] = kFilledJointConfidence;
     }
   }
+  // Back views NiTE kept in the true labelling (see FusionParams::back_view_angle).
+  back_views_.clear();
+  if (params_.method == FusionMethod::kFullMirror && params_.back_view_angle < 180.0) {
+    const double cos_limit = std::cos(params_.back_view_angle * M_PI / 180.0);
+    for (size_t k = 0; k < sensors_.size(); ++k) {
+      const SensorState& sensor = sensors_[k];
+      if (!sensor.has_skeleton || !sensor.skeleton.isValid(kTorso)) continue;
+      Eigen::Vector3d to_sensor = inputs[k].camera.position() - sensor.skeleton.positions[kTorso];
+      to_sensor.z() = 0.0;
+      const Eigen::Vector3d facing = facingDirection(sensor.skeleton);
+      if (to_sensor.norm() > 1e-6 && facing.norm() > 0.5 &&
+          facing.dot(to_sensor.normalized()) < cos_limit) {
+        back_views_.push_back(static_cast<int>(k));
+      }
+    }
+    stats_.back_views += static_cast<long>(back_views_.size());
+  }
+
   measurements_.clear();
   for (size_t k = 0; k < sensors_.size(); ++k) {
     SensorState& sensor = sensors_[k];
@@ -302,12 +331,31 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
     if (started(kalman0_) || majority_present) kalman0_.step(dt, measurements_);
     stats_.gate.accepted = kalman0_.gateCounts().accepted;
     stats_.gate.rejected = kalman0_.gateCounts().rejected;
-  } else if (usesKalman1(params_.method) && (started(kalman1_) || majority_present)) {
-    if (params_.method == FusionMethod::kFullMirror && started(kalman1_)) {
+  } else if (usesKalman1(params_.method) &&
+             (started(kalman1_) || majority_present || !back_views_.empty())) {
+    if (params_.method == FusionMethod::kFullMirror) {
       // With mirrored hypotheses the filter, too, takes each sensor skeleton in the left/right
-      // labelling of its own prediction, so that a swapped sensor does not drag it across.
-      const Skeleton predicted = kalman1_.predictAhead(dt);
-      for (Skeleton& measurement : measurements_) measurement = orientedLike(measurement, predicted);
+      // labelling of its own prediction, so that a swapped sensor does not drag it across; it
+      // starts in the labelling of a back view when there is one. Back views that keep
+      // contradicting its labelling mirror it.
+      Skeleton reference;
+      if (started(kalman1_)) {
+        reference = kalman1_.predictAhead(dt);
+        double vote = 0.0;
+        for (int k : back_views_) vote += labelledLike(sensors_[k].skeleton, reference) ? -1.0 : 1.0;
+        relabel_evidence_ = std::max(0.0, kRelabelDecay * relabel_evidence_ + vote);
+        if (relabel_evidence_ > kRelabelEvidence) {
+          kalman1_.mirror();
+          reference = mirrored(reference);
+          relabel_evidence_ = 0.0;
+          ++stats_.relabellings;
+        }
+      } else if (!back_views_.empty()) {
+        reference = sensors_[back_views_.front()].skeleton;
+      }
+      if (reference.validJointCount() > 0) {
+        for (Skeleton& measurement : measurements_) measurement = orientedLike(measurement, reference);
+      }
     }
     kalman1_.step(dt, measurements_);
     stats_.gate.accepted = kalman1_.gateCounts().accepted;
@@ -374,6 +422,16 @@ FusionOutput FusionEngine::fuseWithTrellis(double stamp, const std::vector<Senso
         observation_model_.cost(hypothesis.skeleton, views_.data(), view_count_, &silhouette_);
     if (hypothesis.kind == HypothesisKind::kSensor) {
       sensor_costs_[hypothesis.sensor] = observation_costs_[l];
+    }
+  }
+  // A hypothesis labelled against a back view (one NiTE kept in the true labelling) pays.
+  if (params_.labelling_cost > 0.0) {
+    for (size_t l = 0; l < frame.hypotheses.size(); ++l) {
+      for (int k : back_views_) {
+        if (!labelledLike(frame.hypotheses[l].skeleton, sensors_[k].skeleton)) {
+          observation_costs_[l] += params_.labelling_cost;
+        }
+      }
     }
   }
   const TrellisFrame* previous =

@@ -28,6 +28,15 @@ void SkeletonKalmanFilter::setParams(const KalmanParams& params) {
   for (JointKalmanFilter& filter : filters_) filter.setParams(params);
 }
 
+void SkeletonKalmanFilter::mirror() {
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    const int twin = mirroredJoint(joint);
+    if (twin > joint) std::swap(filters_[joint], filters_[twin]);
+  }
+  estimate_ = mirrored(estimate_);
+  prediction_ = mirrored(prediction_);
+}
+
 void SkeletonKalmanFilter::reset() {
   for (JointKalmanFilter& filter : filters_) filter.reset();
   estimate_ = Skeleton();

@@ -58,7 +58,7 @@ Skeleton transformed(const Skeleton& skeleton, const Eigen::Isometry3d& transfor
   return result;
 }
 
-Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference) {
+bool labelledLike(const Skeleton& skeleton, const Skeleton& reference) {
   const Skeleton swapped = mirrored(skeleton);
   double as_is = 0.0, as_swapped = 0.0;
   for (int joint = 0; joint < kJointCount; ++joint) {
@@ -70,7 +70,25 @@ Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference) {
       as_swapped += (swapped.positions[joint] - reference.positions[joint]).squaredNorm();
     }
   }
-  return as_swapped < as_is ? swapped : skeleton;
+  return !(as_swapped < as_is);
+}
+
+Eigen::Vector3d facingDirection(const Skeleton& skeleton) {
+  Eigen::Vector3d lateral = Eigen::Vector3d::Zero();  // from the right side to the left
+  for (const auto& pair : {std::array<int, 2>{kLeftShoulder, kRightShoulder},
+                           std::array<int, 2>{kLeftHip, kRightHip}}) {
+    if (skeleton.isValid(pair[0]) && skeleton.isValid(pair[1])) {
+      lateral += skeleton.positions[pair[0]] - skeleton.positions[pair[1]];
+    }
+  }
+  Eigen::Vector3d facing = lateral.cross(Eigen::Vector3d::UnitZ());
+  facing.z() = 0.0;
+  const double norm = facing.norm();
+  return norm > 1e-9 ? Eigen::Vector3d(facing / norm) : Eigen::Vector3d::Zero();
+}
+
+Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference) {
+  return labelledLike(skeleton, reference) ? skeleton : mirrored(skeleton);
 }
 
 double meanJointDistance(const Skeleton& a, const Skeleton& b) {

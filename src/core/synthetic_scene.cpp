@@ -76,13 +76,6 @@ Skeleton walkingSkeleton(double t) {
   return s;
 }
 
-Eigen::Vector3d facingDirection(const Skeleton& skeleton) {
-  Eigen::Vector3d facing = (skeleton.positions[kLeftShoulder] - skeleton.positions[kRightShoulder])
-                               .cross(Eigen::Vector3d::UnitZ());
-  facing.z() = 0.0;
-  return facing.normalized();
-}
-
 std::vector<PinholeCamera> ringOfCameras(int count, double radius, int width, int height) {
   const CameraIntrinsics intrinsics =
       intrinsicsFromFieldOfView(58.0 * M_PI / 180.0, 45.0 * M_PI / 180.0, width, height);

@@ -32,6 +32,8 @@ const std::vector<NumberKey>& numberKeys() {
       {"max_gap", false, [](P* p, double v) { p->max_gap = v; }},
       {"max_jump_back", false, [](P* p, double v) { p->max_jump_back = v; }},
       {"max_coast", false, [](P* p, double v) { p->max_coast = v; }},
+      {"back_view_angle", false, [](P* p, double v) { p->back_view_angle = v; }},
+      {"labelling_cost", false, [](P* p, double v) { p->labelling_cost = v; }},
       {"kalman/reference_step", false, [](P* p, double v) { p->kalman.reference_step = v; }},
       {"kalman/position_process_noise", false,
        [](P* p, double v) { p->kalman.position_process_noise = v; }},

@@ -87,7 +87,11 @@ TEST(FusionEngine, KalmanZeroIsTheOrderZeroFilterOfAllSensors) {
 // body, cannot tell a swap); after 30 frames the good sensor 0 loses the person. Returns the
 // number of swapped outputs.
 int swappedOutputs(FusionMethod method) {
-  FusionEngine engine(paramsFor(method));
+  // A swapped *front* view, which NiTE does not give (it mirrors back views), so the back-view
+  // cue (FusionParams::back_view_angle) is off here; BackViewsCorrectASwappedStart tests it.
+  FusionParams params = paramsFor(method);
+  params.back_view_angle = 180.0;
+  FusionEngine engine(params);
   int swapped_outputs = 0;
   for (int f = 0; f < 60; ++f) {
     const double t = f / 30.0;
@@ -257,4 +261,49 @@ TEST(FusionEngine, StopsCoastingWhenNoSensorHasSeenThePersonForMaxCoast) {
   // Frames 30..39 are within 0.3 s of the last skeleton (frame 29): the filter predicts.
   EXPECT_EQ(valid_while_lost, 9);
   EXPECT_EQ(engine.stats().coasting_stops, 1);
+}
+
+// Three sensors on a ring; each sees the person's back when the torso faces more than 110
+// degrees away from it, and then gives (as NiTE) the mirrored skeleton unless it "kept" the
+// labels. From t = 4.5 s sensors 0 and 1 see the back; for the first second sensor 2 (seeing
+// the front) is absent and every back view is mirrored, so the filter starts from a swapped
+// majority. From then on sensor 1 keeps the labels of its back views (a skeleton facing away
+// from its sensor, which a mirrored one never does).
+int swappedOutputsAfterASwappedStart(double back_view_angle, int* back_views_seen) {
+  FusionParams params = paramsFor(FusionMethod::kFullMirror);
+  params.back_view_angle = back_view_angle;
+  FusionEngine engine(params);
+  const std::vector<PinholeCamera> cameras = ringOfCameras(3, 3.0, 160, 120);
+  const SilhouetteRenderer renderer;
+  int swapped_late = 0;
+  *back_views_seen = 0;
+  for (int f = 0; f < 150; ++f) {
+    const double t = 4.5 + f / 30.0;
+    const Skeleton truth = walkingSkeleton(t);
+    std::vector<SensorInput> inputs(3);
+    for (int k = 0; k < 3; ++k) {
+      inputs[k].camera = cameras[k];
+      inputs[k].mask = renderer.renderMask(truth, cameras[k]);
+      Eigen::Vector3d to_camera = cameras[k].position() - truth.positions[kTorso];
+      to_camera.z() = 0.0;
+      const bool back_view = facingDirection(truth).dot(to_camera.normalized()) < std::cos(110.0 * M_PI / 180.0);
+      const bool keeps_labels = f >= 30 && k == 1;
+      inputs[k].has_skeleton = !(f < 30 && k == 2);
+      inputs[k].skeleton = back_view && !keeps_labels ? mirrored(truth) : truth;
+      if (back_view && keeps_labels) ++*back_views_seen;
+    }
+    const FusionOutput output = engine.process(t, inputs);
+    if (f < 90 || !output.valid) continue;
+    swapped_late += meanJointDistance(output.skeleton, mirrored(truth)) <
+                    meanJointDistance(output.skeleton, truth) ? 1 : 0;
+  }
+  return swapped_late;
+}
+
+TEST(FusionEngine, BackViewsCorrectASwappedStart) {
+  int back_views = 0;
+  const int without_cue = swappedOutputsAfterASwappedStart(180.0, &back_views);
+  ASSERT_GT(back_views, 20) << "the scene must give sensor 1 back views that keep the labels";
+  EXPECT_GT(without_cue, 30) << "without the cue the swapped start persists";
+  EXPECT_EQ(swappedOutputsAfterASwappedStart(120.0, &back_views), 0);
 }

@@ -48,6 +48,13 @@ struct FusionParams {
   // a dropped frame or two). Beyond it there is no estimate, and the filters start afresh from
   // the sensors that see the person next, rather than from a prediction that has drifted.
   double max_coast = 0.3;
+  // full_mirror only. NiTE assumes a user who faces it: a skeleton it mirrors faces its sensor,
+  // so a sensor skeleton that faces more than back_view_angle (degrees) away from its sensor is
+  // a back view NiTE kept in the true labelling. Such back views steer the labelling: each
+  // hypothesis labelled against one costs labelling_cost, and a Kalman filter they contradict
+  // frame after frame is mirrored. back_view_angle 180 turns this off.
+  double back_view_angle = 120.0;
+  double labelling_cost = 50.0;
 
   // Empty when usable, else what is wrong, naming the value.
   std::string validationError() const;
@@ -78,6 +85,8 @@ struct FusionStats {
   long resets = 0;                 // stamp jumped back by more than max_jump_back
   long reinitialisations = 0;      // gap longer than max_gap
   long coasting_stops = 0;         // no sensor skeleton for longer than max_coast
+  long back_views = 0;             // sensor skeletons facing away from their sensor (full_mirror)
+  long relabellings = 0;           // Kalman filter mirrored on the back views' evidence
   long invalid_joints = 0;         // NaN or infinite joints ignored
   long clamped_confidences = 0;    // confidences outside 0..1
   long rejected_masks = 0;         // masks whose size does not match the camera, or bad cameras
@@ -132,6 +141,8 @@ class FusionEngine {
   bool has_last_stamp_ = false;
   double last_stamp_ = 0.0;
   bool has_last_output_ = false;
+  std::vector<int> back_views_;     // this frame's sensors whose skeleton faces away from them
+  double relabel_evidence_ = 0.0;   // back views against the filter's labelling, decaying
   bool has_last_skeleton_stamp_ = false;  // of the last frame in which a sensor gave a skeleton
   double last_skeleton_stamp_ = 0.0;
   Skeleton last_output_;

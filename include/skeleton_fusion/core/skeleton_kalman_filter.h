@@ -25,6 +25,9 @@ class SkeletonKalmanFilter {
   // A joint not yet initialised starts at the per-axis median of its valid measurements.
   void step(double dt, const std::vector<Skeleton>& measurements);
   void reset();
+  // Exchanges the left and right joints' filters (state, covariance, estimate): the filter has
+  // been following a swapped labelling.
+  void mirror();
 
   // The state after the last step's updates, and the prediction made before them.
   const Skeleton& estimate() const { return estimate_; }

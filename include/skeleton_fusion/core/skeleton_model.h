@@ -58,6 +58,15 @@ Skeleton transformed(const Skeleton& skeleton, const Eigen::Isometry3d& transfor
 // reference's left/right labelling.
 Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference);
 
+// Whether `skeleton` is in the left/right labelling of `reference`: nearer to it as it is than
+// mirrored (orientedLike() returns it unchanged).
+bool labelledLike(const Skeleton& skeleton, const Skeleton& reference);
+
+// Direction the torso faces, a horizontal unit vector in a z-up frame: (left - right) x up,
+// from the shoulders and the hips. It follows the skeleton's own labels, so a mirrored skeleton
+// faces the opposite way. Zero when the joints needed are missing.
+Eigen::Vector3d facingDirection(const Skeleton& skeleton);
+
 // Mean Euclidean distance between the joints valid in both skeletons (NaN when none is).
 double meanJointDistance(const Skeleton& a, const Skeleton& b);
 

@@ -19,8 +19,6 @@ namespace skeleton_fusion::core {
 // the world origin at 0.5 m/s, swinging arms and legs; z is up, the floor is z = 0.
 Skeleton walkingSkeleton(double t);
 
-// Direction the torso faces (horizontal unit vector): (left_shoulder - right_shoulder) x up.
-Eigen::Vector3d facingDirection(const Skeleton& skeleton);
 
 // `count` Xtion-like sensors (58 x 45 degree field of view) on a ring of `radius` metres at
 // 1.2 m height, all looking at the ring's centre, the first on the +x axis.

@@ -1,0 +1,58 @@
+# skeleton_fusion: the paper's method with the paper's parameters (Masse et al., RFIA 2014), for
+# comparison (scripts/benchmark_accuracy's "full, paper's parameters" row). config/fusion.yaml
+# is the package's default. Parameters of the fusion core (FusionParams in
+# include/skeleton_fusion/core/fusion_engine.h). fusion.launch loads it (params:=FILE), fuse_bag
+# reads it (--params FILE). Units: metres, seconds.
+
+# kalman0 | kalman1 | viterbi_only | full (the paper) | full_mirror (full + mirrored sensor
+# skeletons, and a Kalman filter fed in its own left/right labelling). Default: full_mirror.
+method: full
+
+# Viterbi window M (frames) and lag of the smoothed output (frames, 0 <= lag < window).
+window: 10
+lag: 5
+
+# Observation model (paper eq. 6): expected normalised XOR of a right skeleton and its spread.
+mu: 0.1      # default 0.1
+sigma: 0.1   # default 0.1
+
+# Dynamic model (paper eq. 7): per-joint RMS speed per axis (m/s), times sigma_scale, plus the
+# noise of both hypotheses in quadrature (see dynamic_model.h). Order: head, neck, torso,
+# l_shoulder, l_elbow, l_hand, r_shoulder, r_elbow, r_hand, l_hip, l_knee, l_foot, r_hip,
+# r_knee, r_foot.
+joint_speed_sigmas: [0.35, 0.35, 0.35, 0.40, 0.60, 0.90, 0.40, 0.60, 0.90,
+                     0.35, 0.55, 0.80, 0.35, 0.55, 0.80]
+sigma_scale: 1.0            # default 1.0
+dynamic_noise_floor: 0.02   # m, least noise of any hypothesis; default 0.02
+sensor_jitter_at_2m: 0.02   # m, per-axis joint noise of a sensor at 2 m, grows with depth^2; default 0.02
+
+# Kalman filter with rejection (paper section 3.6); values hold for a step of reference_step
+# seconds and are rescaled to the real step.
+kalman:
+  reference_step: 0.05          # s, the paper's 20 Hz
+  position_process_noise: 0.1   # m (paper: 100 mm)
+  velocity_process_noise: 2.0   # m/s (paper: 100 mm per step)
+  measurement_noise: 0.2        # m (paper: 200 mm)
+  velocity_decay: 0.8           # per reference step (paper: 0.8)
+  gate: 2.0                     # Mahalanobis gate g: 1, 2 or 3 (paper: 2)
+# Kalman hypothesis in the trellis: updated (the filter's estimate) or predicted.
+kalman_hypothesis: updated
+
+# Masks wider than this are shrunk by an integer factor before scoring (paper: 160x120).
+render_width: 160
+# A gap longer than max_gap re-initialises the filters; a stamp more than max_jump_back older
+# than the last one (a bag looping) resets everything.
+max_gap: 1.0        # s
+max_jump_back: 1.0  # s
+# With no sensor skeleton at all for longer than max_coast there is no estimate, and the filters
+# start afresh from the sensors that see the person next (a prediction drifts, and would carry
+# a wrong left/right labelling across the gap). Default 0.3 s.
+max_coast: 0.3      # s
+
+# full_mirror only. NiTE assumes a user who faces it, so a skeleton it mirrors faces its sensor:
+# a sensor skeleton facing more than back_view_angle away from its sensor is a back view in the
+# true left/right labelling. Hypotheses labelled against such a view cost labelling_cost each
+# (the trellis), and a Kalman filter such views keep contradicting is mirrored.
+# back_view_angle: 180 turns it off. Defaults 120 degrees, 50.
+back_view_angle: 120.0  # degrees
+labelling_cost: 50.0
