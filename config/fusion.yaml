@@ -56,3 +56,8 @@ max_coast: 0.3      # s
 # back_view_angle: 180 turns it off. Defaults 120 degrees, 50.
 back_view_angle: 120.0  # degrees
 labelling_cost: 50.0
+# full_mirror only. Knees bend forward: a sensor skeleton whose knees are both bent by more
+# than knee_flexion (m, along its facing) is labelled as it is, one with both bent as far
+# backward is mirrored; either steers the labelling as a back view does. Side-on views are not
+# judged. 0 turns it off. Default 0.04 m.
+knee_flexion: 0.04  # m

@@ -28,6 +28,8 @@ bool usesKalman1(FusionMethod method) {
 // about four frames of one back view against it.
 constexpr double kRelabelEvidence = 3.0;
 constexpr double kRelabelDecay = 0.8;
+// A view is side-on when the torso faces within 60 degrees of square to it.
+constexpr double kSideOnCosine = 0.5;
 
 std::string describe(double value) {
   std::ostringstream text;
@@ -93,6 +95,8 @@ std::string FusionParams::validationError() const {
     error << "back_view_angle " << back_view_angle << " degrees must be in 90..180";
   } else if (!(labelling_cost >= 0.0) || !std::isfinite(labelling_cost)) {
     error << "labelling_cost " << labelling_cost << " must not be negative";
+  } else if (!(knee_flexion >= 0.0) || !std::isfinite(knee_flexion)) {
+    error << "knee_flexion " << knee_flexion << " m must not be negative";
   }
   for (int joint = 0; joint < kJointCount && error.tellp() == 0; ++joint) {
     if (!(joint_speed_sigmas[joint] > 0.0) || !std::isfinite(joint_speed_sigmas[joint])) {
@@ -291,9 +295,11 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
       fallback.confidences[joint] = kFilledJointConfidence;
     }
   }
-  // Back views NiTE kept in the true labelling (see FusionParams::back_view_angle).
-  back_views_.clear();
-  if (params_.method == FusionMethod::kFullMirror && params_.back_view_angle < 180.0) {
+  // Sensor skeletons whose labelling is known to be true (see FusionParams::back_view_angle
+  // and knee_flexion): back views NiTE kept unmirrored, and skeletons whose knees are clearly
+  // bent (forward, as knees bend, or else the skeleton is mirrored).
+  labelling_references_.clear();
+  if (params_.method == FusionMethod::kFullMirror) {
     const double cos_limit = std::cos(params_.back_view_angle * M_PI / 180.0);
     for (size_t k = 0; k < sensors_.size(); ++k) {
       const SensorState& sensor = sensors_[k];
@@ -301,12 +307,24 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
       Eigen::Vector3d to_sensor = inputs[k].camera.position() - sensor.skeleton.positions[kTorso];
       to_sensor.z() = 0.0;
       const Eigen::Vector3d facing = facingDirection(sensor.skeleton);
-      if (to_sensor.norm() > 1e-6 && facing.norm() > 0.5 &&
+      if (params_.back_view_angle < 180.0 && to_sensor.norm() > 1e-6 && facing.norm() > 0.5 &&
           facing.dot(to_sensor.normalized()) < cos_limit) {
-        back_views_.push_back(static_cast<int>(k));
+        labelling_references_.push_back(sensor.skeleton);
+        ++stats_.back_views;
+        continue;
+      }
+      // Seen side-on, the depth of the shoulders and hips decides the facing, and NiTE's depth
+      // noise can turn it round: the knees are judged in views from the front or the back.
+      const bool side_on = to_sensor.norm() > 1e-6 &&
+                           std::abs(facing.dot(to_sensor.normalized())) < kSideOnCosine;
+      if (params_.knee_flexion > 0.0 && facing.norm() > 0.5 && !side_on) {
+        const double flexion = kneeFlexion(sensor.skeleton);
+        if (std::abs(flexion) > params_.knee_flexion) {
+          labelling_references_.push_back(flexion > 0.0 ? sensor.skeleton : mirrored(sensor.skeleton));
+          ++stats_.bent_knee_views;
+        }
       }
     }
-    stats_.back_views += static_cast<long>(back_views_.size());
   }
 
   measurements_.clear();
@@ -332,7 +350,7 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
     stats_.gate.accepted = kalman0_.gateCounts().accepted;
     stats_.gate.rejected = kalman0_.gateCounts().rejected;
   } else if (usesKalman1(params_.method) &&
-             (started(kalman1_) || majority_present || !back_views_.empty())) {
+             (started(kalman1_) || majority_present || !labelling_references_.empty())) {
     if (params_.method == FusionMethod::kFullMirror) {
       // With mirrored hypotheses the filter, too, takes each sensor skeleton in the left/right
       // labelling of its own prediction, so that a swapped sensor does not drag it across; it
@@ -342,7 +360,9 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
       if (started(kalman1_)) {
         reference = kalman1_.predictAhead(dt);
         double vote = 0.0;
-        for (int k : back_views_) vote += labelledLike(sensors_[k].skeleton, reference) ? -1.0 : 1.0;
+        for (const Skeleton& known : labelling_references_) {
+          vote += labelledLike(known, reference) ? -1.0 : 1.0;
+        }
         relabel_evidence_ = std::max(0.0, kRelabelDecay * relabel_evidence_ + vote);
         if (relabel_evidence_ > kRelabelEvidence) {
           kalman1_.mirror();
@@ -350,8 +370,8 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
           relabel_evidence_ = 0.0;
           ++stats_.relabellings;
         }
-      } else if (!back_views_.empty()) {
-        reference = sensors_[back_views_.front()].skeleton;
+      } else if (!labelling_references_.empty()) {
+        reference = labelling_references_.front();
       }
       if (reference.validJointCount() > 0) {
         for (Skeleton& measurement : measurements_) measurement = orientedLike(measurement, reference);
@@ -424,11 +444,11 @@ FusionOutput FusionEngine::fuseWithTrellis(double stamp, const std::vector<Senso
       sensor_costs_[hypothesis.sensor] = observation_costs_[l];
     }
   }
-  // A hypothesis labelled against a back view (one NiTE kept in the true labelling) pays.
+  // A hypothesis labelled against a skeleton of known labelling pays.
   if (params_.labelling_cost > 0.0) {
     for (size_t l = 0; l < frame.hypotheses.size(); ++l) {
-      for (int k : back_views_) {
-        if (!labelledLike(frame.hypotheses[l].skeleton, sensors_[k].skeleton)) {
+      for (const Skeleton& known : labelling_references_) {
+        if (!labelledLike(frame.hypotheses[l].skeleton, known)) {
           observation_costs_[l] += params_.labelling_cost;
         }
       }

@@ -87,6 +87,26 @@ Eigen::Vector3d facingDirection(const Skeleton& skeleton) {
   return norm > 1e-9 ? Eigen::Vector3d(facing / norm) : Eigen::Vector3d::Zero();
 }
 
+double kneeFlexion(const Skeleton& skeleton) {
+  const Eigen::Vector3d facing = facingDirection(skeleton);
+  if (facing.isZero()) return 0.0;
+  std::array<double, 2> flexions{};
+  int leg_index = 0;
+  for (const auto& leg : {std::array<int, 3>{kLeftHip, kLeftKnee, kLeftFoot},
+                          std::array<int, 3>{kRightHip, kRightKnee, kRightFoot}}) {
+    if (!skeleton.isValid(leg[0]) || !skeleton.isValid(leg[1]) || !skeleton.isValid(leg[2])) return 0.0;
+    const Eigen::Vector3d& hip = skeleton.positions[leg[0]];
+    const Eigen::Vector3d axis = skeleton.positions[leg[2]] - hip;
+    if (axis.squaredNorm() < 1e-6) return 0.0;
+    const Eigen::Vector3d to_knee = skeleton.positions[leg[1]] - hip;
+    Eigen::Vector3d offset = to_knee - axis * (to_knee.dot(axis) / axis.squaredNorm());
+    offset.z() = 0.0;
+    flexions[leg_index++] = offset.dot(facing);
+  }
+  if ((flexions[0] > 0.0) != (flexions[1] > 0.0)) return 0.0;
+  return std::abs(flexions[0]) < std::abs(flexions[1]) ? flexions[0] : flexions[1];
+}
+
 Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference) {
   return labelledLike(skeleton, reference) ? skeleton : mirrored(skeleton);
 }

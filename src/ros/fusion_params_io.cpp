@@ -34,6 +34,7 @@ const std::vector<NumberKey>& numberKeys() {
       {"max_coast", false, [](P* p, double v) { p->max_coast = v; }},
       {"back_view_angle", false, [](P* p, double v) { p->back_view_angle = v; }},
       {"labelling_cost", false, [](P* p, double v) { p->labelling_cost = v; }},
+      {"knee_flexion", false, [](P* p, double v) { p->knee_flexion = v; }},
       {"kalman/reference_step", false, [](P* p, double v) { p->kalman.reference_step = v; }},
       {"kalman/position_process_noise", false,
        [](P* p, double v) { p->kalman.position_process_noise = v; }},

@@ -104,3 +104,49 @@ TEST(SkeletonModel, OrientedLikeUndoesASwap) {
   EXPECT_EQ(orientedLike(swapped, reference).positions[kLeftHand], noisy.positions[kLeftHand]);
   EXPECT_EQ(orientedLike(noisy, reference).positions[kLeftHand], noisy.positions[kLeftHand]);
 }
+
+namespace {
+
+// A person standing at the origin facing +x (z up): left side at +y. Knees bent forward by
+// `left_bend` and `right_bend` metres (hip and foot straight below each other).
+Skeleton standingFacingX(double left_bend, double right_bend) {
+  Skeleton s;
+  auto set = [&s](int joint, double x, double y, double z) {
+    s.positions[joint] = {x, y, z};
+    s.confidences[joint] = 1.0;
+  };
+  set(kHead, 0, 0, 1.7);
+  set(kNeck, 0, 0, 1.5);
+  set(kTorso, 0, 0, 1.2);
+  set(kLeftShoulder, 0, 0.2, 1.45);
+  set(kRightShoulder, 0, -0.2, 1.45);
+  set(kLeftElbow, 0, 0.25, 1.15);
+  set(kRightElbow, 0, -0.25, 1.15);
+  set(kLeftHand, 0, 0.25, 0.9);
+  set(kRightHand, 0, -0.25, 0.9);
+  set(kLeftHip, 0, 0.1, 0.9);
+  set(kRightHip, 0, -0.1, 0.9);
+  set(kLeftKnee, left_bend, 0.1, 0.5);
+  set(kRightKnee, right_bend, -0.1, 0.5);
+  set(kLeftFoot, 0, 0.1, 0.08);
+  set(kRightFoot, 0, -0.1, 0.08);
+  return s;
+}
+
+}  // namespace
+
+TEST(SkeletonModel, FacingFollowsTheLabelsAndKneesBendForward) {
+  const Skeleton person = standingFacingX(0.08, 0.05);
+  EXPECT_NEAR((facingDirection(person) - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((facingDirection(mirrored(person)) + Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-12);
+  // The less bent knee, 5 cm forward; mirrored, the same knees point backward.
+  EXPECT_NEAR(kneeFlexion(person), 0.05, 1e-12);
+  EXPECT_NEAR(kneeFlexion(mirrored(person)), -0.05, 1e-12);
+  // One knee forward and one backward: no verdict. A missing foot: none either.
+  EXPECT_EQ(kneeFlexion(standingFacingX(0.08, -0.05)), 0.0);
+  Skeleton footless = person;
+  footless.confidences[kLeftFoot] = 0.0;
+  EXPECT_EQ(kneeFlexion(footless), 0.0);
+  EXPECT_TRUE(labelledLike(person, person));
+  EXPECT_FALSE(labelledLike(mirrored(person), person));
+}

@@ -55,6 +55,11 @@ struct FusionParams {
   // frame after frame is mirrored. back_view_angle 180 turns this off.
   double back_view_angle = 120.0;
   double labelling_cost = 50.0;
+  // full_mirror only. Knees bend forward: a sensor skeleton whose knees are both bent by more
+  // than this (m, along its facing; see kneeFlexion()) is labelled as it is, one whose knees
+  // are both bent backward as much is mirrored; either steers the labelling as a back view
+  // does. Views seen side-on are not judged. 0 turns it off.
+  double knee_flexion = 0.04;
 
   // Empty when usable, else what is wrong, naming the value.
   std::string validationError() const;
@@ -86,6 +91,7 @@ struct FusionStats {
   long reinitialisations = 0;      // gap longer than max_gap
   long coasting_stops = 0;         // no sensor skeleton for longer than max_coast
   long back_views = 0;             // sensor skeletons facing away from their sensor (full_mirror)
+  long bent_knee_views = 0;        // sensor skeletons labelled by their knees (full_mirror)
   long relabellings = 0;           // Kalman filter mirrored on the back views' evidence
   long invalid_joints = 0;         // NaN or infinite joints ignored
   long clamped_confidences = 0;    // confidences outside 0..1
@@ -141,7 +147,7 @@ class FusionEngine {
   bool has_last_stamp_ = false;
   double last_stamp_ = 0.0;
   bool has_last_output_ = false;
-  std::vector<int> back_views_;     // this frame's sensors whose skeleton faces away from them
+  std::vector<Skeleton> labelling_references_;  // this frame's skeletons of known labelling
   double relabel_evidence_ = 0.0;   // back views against the filter's labelling, decaying
   bool has_last_skeleton_stamp_ = false;  // of the last frame in which a sensor gave a skeleton
   double last_skeleton_stamp_ = 0.0;

@@ -67,6 +67,12 @@ bool labelledLike(const Skeleton& skeleton, const Skeleton& reference);
 // faces the opposite way. Zero when the joints needed are missing.
 Eigen::Vector3d facingDirection(const Skeleton& skeleton);
 
+// How far both knees are bent forward (m): each knee's offset from its hip-to-foot line,
+// horizontal, along facingDirection(); of the two legs the one bent less, and 0 unless both
+// bend the same way (or a joint is missing). Knees bend forward, so a clearly negative value
+// says the skeleton is mirrored; one leg alone is not trusted (NiTE's knees are noisy).
+double kneeFlexion(const Skeleton& skeleton);
+
 // Mean Euclidean distance between the joints valid in both skeletons (NaN when none is).
 double meanJointDistance(const Skeleton& a, const Skeleton& b);
 
