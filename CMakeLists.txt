@@ -119,7 +119,7 @@ add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PRO
 
 # --- Executables -----------------------------------------------------------------------------
 add_executable(fusion_demo src/tools/fusion_demo.cpp)
-target_link_libraries(fusion_demo skeleton_fusion_sim)
+target_link_libraries(fusion_demo skeleton_fusion_ros)
 target_compile_definitions(fusion_demo PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(fuse_bag src/tools/fuse_bag.cpp)

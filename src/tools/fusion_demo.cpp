@@ -14,6 +14,7 @@
 
 #include "skeleton_fusion/core/fusion_engine.h"
 #include "skeleton_fusion/core/joint_error_stats.h"
+#include "skeleton_fusion/ros/fusion_params_io.h"
 #include "skeleton_fusion/sim/simulation_spec.h"
 
 namespace core = skeleton_fusion::core;
@@ -32,6 +33,7 @@ struct Options {
 
 void usage() {
   std::cerr << "usage: fusion_demo [--rig FILE] [--motion builtin:NAME|FILE.bvh] [--seed N=1]\n"
+               "         [--params config/fusion.yaml: the fusion's parameters, then the flags below]\n"
                "         [--duration S] [--errors FILE] [--mu 0.1] [--sigma 0.1] [--sigma-scale 1]\n"
                "         [--noise-floor 0.02] [--sensor-jitter 0.02] [--gate 2] [--kalman-predicted 0]\n";
 }
@@ -53,6 +55,7 @@ bool parseOptions(int argc, char** argv, Options* options) {
       options->motion = text;
       continue;
     }
+    if (flag == "--params") continue;  // read before the other flags (main)
     char* end = nullptr;
     const double value = std::strtod(text.c_str(), &end);
     if (end == text.c_str() || *end != '\0') {
@@ -101,6 +104,16 @@ void printRow(const std::string& name, const core::JointErrorStats& stats, doubl
 
 int main(int argc, char** argv) {
   Options options;
+  std::string params_file = SKELETON_FUSION_SOURCE_DIR "/config/fusion.yaml";
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--params") params_file = argv[i + 1];
+  }
+  try {
+    options.fusion = skeleton_fusion::loadFusionParamsFile(params_file);
+  } catch (const std::exception& error) {
+    std::cerr << "fusion_demo: " << error.what() << "\n";
+    return 2;
+  }
   if (!parseOptions(argc, argv, &options)) {
     usage();
     return 2;

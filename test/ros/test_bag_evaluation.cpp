@@ -105,3 +105,28 @@ TEST(BagEvaluation, AMissingTruthTopicIsNamed) {
     EXPECT_NE(std::string(error.what()).find("/optitrack/skeletons"), std::string::npos) << error.what();
   }
 }
+
+// Accuracy regression: 8 s of walk_circle on the 3-Xtion rig (seed 1), the default method
+// against the oracle and the Kalman baseline. Measured when set (2026-12-13): full_mirror
+// 66.7/91.8/96.3/97.8 % within 50/100/150/200 mm, MPJPE 50.8 mm; bounds a little below. The
+// run is deterministic (seeded simulator, bag time as the clock): a change here is the method's.
+TEST(BagEvaluation, AccuracyOfTheDefaultMethodDoesNotRegress) {
+  sf::BagEvaluationOptions options;
+  options.bag = fusedBag();
+  options.evaluation.fixed_latency = 0.0;
+  const sf::eval::EvaluationResult result = sf::evaluateBag(options).result;
+  const sf::eval::AccuracyFigures& fused = row(result, "fusion").summary.overall;
+  const sf::eval::AccuracyFigures& oracle = row(result, "best_sensor").summary.overall;
+  const sf::eval::AccuracyFigures& kalman0 = row(result, "kalman0").summary.overall;
+  std::printf("fusion within 50/100/150/200 mm: %.1f %.1f %.1f %.1f %%, MPJPE %.1f mm\n",
+              100 * fused.within[0], 100 * fused.within[1], 100 * fused.within[2],
+              100 * fused.within[3], 1e3 * fused.mpjpe);
+  const double minimum[4] = {0.63, 0.89, 0.94, 0.96};
+  for (size_t t = 0; t < 4; ++t) {
+    EXPECT_GE(fused.within[t], minimum[t]) << "threshold " << t;
+    EXPECT_GT(fused.within[t], kalman0.within[t]) << "threshold " << t;
+  }
+  EXPECT_GT(fused.within[3], oracle.within[3]);
+  EXPECT_LT(fused.mpjpe, oracle.mpjpe);
+  EXPECT_LT(fused.mpjpe, 0.055);
+}
