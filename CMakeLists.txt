@@ -98,6 +98,7 @@ add_library(skeleton_fusion_ros
   src/ros/fusion_params_io.cpp
   src/ros/bag_fusion.cpp
   src/ros/bag_evaluation.cpp
+  src/ros/evaluation_ros.cpp
   src/ros/fusion_ros.cpp)
 target_compile_definitions(skeleton_fusion_ros PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -115,6 +116,8 @@ add_executable(simulator_node src/nodes/simulator_node.cpp)
 target_link_libraries(simulator_node skeleton_fusion_ros)
 add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node skeleton_fusion_ros)
+add_executable(evaluation_node src/nodes/evaluation_node.cpp)
+target_link_libraries(evaluation_node skeleton_fusion_ros)
 add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 # --- Executables -----------------------------------------------------------------------------
@@ -144,7 +147,7 @@ else()
 endif()
 
 install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver skeleton_fusion_ros
-  skeleton_fusion_nodelets simulator_node fusion_node simulate_rig fuse_bag evaluate fusion_demo
+  skeleton_fusion_nodelets simulator_node fusion_node evaluation_node simulate_rig fuse_bag evaluate fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -228,6 +231,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/fusion_missing_sensor.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_one_sensor.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_ten_sensors.test DEPENDENCIES test_fusion_graph)
+  add_rostest_gtest(test_evaluation_sources test/ros/evaluation_sources.test
+    test/ros/test_evaluation_sources.cpp)
+  target_link_libraries(test_evaluation_sources skeleton_fusion_ros gtest)
   add_rostest_gtest(test_sensor_loss test/ros/fusion_sensor_loss.test test/ros/test_sensor_loss.cpp)
   target_link_libraries(test_sensor_loss skeleton_fusion_ros gtest)
 endif()

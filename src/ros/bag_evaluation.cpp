@@ -24,8 +24,9 @@ std::string withoutLeadingSlash(std::string topic) {
   return topic;
 }
 
-// The row a SkeletonArray topic is, and whether it is a sensor; empty name: not a row.
-std::pair<std::string, bool> rowOf(const std::string& topic, const std::string& truth_topic) {
+}  // namespace
+
+std::pair<std::string, bool> evaluationRowOf(const std::string& topic, const std::string& truth_topic) {
   const std::string name = withoutLeadingSlash(topic);
   if (name == withoutLeadingSlash(truth_topic)) return {"", false};
   if (name.size() <= kSkeletonsSuffix.size() ||
@@ -39,16 +40,13 @@ std::pair<std::string, bool> rowOf(const std::string& topic, const std::string& 
   return {stem, true};
 }
 
-// The skeleton of the person scored: the lowest user id.
-const Skeleton* firstPerson(const SkeletonArray& array) {
+const Skeleton* firstPersonOf(const SkeletonArray& array) {
   const Skeleton* first = nullptr;
   for (const Skeleton& skeleton : array.skeletons) {
     if (!first || skeleton.user_id < first->user_id) first = &skeleton;
   }
   return first;
 }
-
-}  // namespace
 
 BagEvaluation evaluateBag(const BagEvaluationOptions& options,
                           const std::function<void(long, long)>& progress) {
@@ -80,7 +78,7 @@ BagEvaluation evaluateBag(const BagEvaluationOptions& options,
   std::vector<std::pair<std::string, bool>> rows;
   for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
     if (connection->datatype != "skeleton_fusion/SkeletonArray") continue;
-    const auto row = rowOf(connection->topic, options.truth_topic);
+    const auto row = evaluationRowOf(connection->topic, options.truth_topic);
     if (!row.first.empty() && std::find(rows.begin(), rows.end(), row) == rows.end()) {
       rows.push_back(row);
     }
@@ -104,14 +102,14 @@ BagEvaluation evaluateBag(const BagEvaluationOptions& options,
     const SkeletonArray::ConstPtr array = message.instantiate<SkeletonArray>();
     if (!array) continue;
     const double stamp = array->header.stamp.toSec();
-    const Skeleton* person = firstPerson(*array);
+    const Skeleton* person = firstPersonOf(*array);
     const std::string& topic = message.getTopic();
     if (withoutLeadingSlash(topic) == withoutLeadingSlash(options.truth_topic)) {
       ++evaluation.truth_messages;
       if (person) session.addTruth(stamp, fromMsg(*person));
       continue;
     }
-    const auto [row, is_sensor] = rowOf(topic, options.truth_topic);
+    const auto [row, is_sensor] = evaluationRowOf(topic, options.truth_topic);
     if (row.empty()) continue;
     ++evaluation.estimate_messages;
     if (!person) {

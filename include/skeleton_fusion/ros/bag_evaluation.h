@@ -11,7 +11,9 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 
+#include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/eval/evaluation_session.h"
 
 namespace skeleton_fusion {
@@ -29,6 +31,12 @@ struct BagEvaluation {
   long estimate_messages = 0;
   long no_transform = 0;  // sensor skeletons without a transform to the world frame
 };
+
+// The row a SkeletonArray topic is (the names above) and whether it is a sensor's; an empty
+// name when the topic is not a row (the truth, /mocap/..., not .../skeletons).
+std::pair<std::string, bool> evaluationRowOf(const std::string& topic, const std::string& truth_topic);
+// The skeleton of the person scored: the lowest user id; null when the array is empty.
+const Skeleton* firstPersonOf(const SkeletonArray& array);
 
 // Throws std::exception subclasses naming the bag, topic or value at fault (no truth topic,
 // nothing to evaluate).
