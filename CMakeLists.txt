@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2_ros tf2_msgs std_msgs sensor_msgs geometry_msgs
   visualization_msgs message_filters rosbag message_generation diagnostic_updater
-  dynamic_reconfigure)
+  dynamic_reconfigure std_srvs)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
@@ -99,23 +99,29 @@ add_library(skeleton_fusion_ros
   src/ros/bag_fusion.cpp
   src/ros/bag_evaluation.cpp
   src/ros/evaluation_ros.cpp
+  src/ros/xtion_driver_ros.cpp
   src/ros/fusion_ros.cpp)
 target_compile_definitions(skeleton_fusion_ros PRIVATE
   SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(skeleton_fusion_ros PUBLIC include)
 target_include_directories(skeleton_fusion_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(skeleton_fusion_ros skeleton_fusion_core skeleton_fusion_sim
-  skeleton_fusion_eval ${catkin_LIBRARIES})
+  skeleton_fusion_eval skeleton_fusion_driver ${catkin_LIBRARIES})
 
 # --- Nodelets (ten lines each) and node wrappers ----------------------------------------------
 add_library(skeleton_fusion_nodelets
   src/nodelets/simulator_nodelet.cpp
-  src/nodelets/fusion_nodelet.cpp)
+  src/nodelets/fusion_nodelet.cpp
+  src/nodelets/xtion_driver_nodelet.cpp)
 target_link_libraries(skeleton_fusion_nodelets skeleton_fusion_ros)
 add_executable(simulator_node src/nodes/simulator_node.cpp)
 target_link_libraries(simulator_node skeleton_fusion_ros)
 add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node skeleton_fusion_ros)
+add_executable(rig_tf_node src/nodes/rig_tf_node.cpp)
+target_link_libraries(rig_tf_node skeleton_fusion_ros)
+add_executable(xtion_driver_node src/nodes/xtion_driver_node.cpp)
+target_link_libraries(xtion_driver_node skeleton_fusion_ros)
 add_executable(evaluation_node src/nodes/evaluation_node.cpp)
 target_link_libraries(evaluation_node skeleton_fusion_ros)
 add_dependencies(skeleton_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
@@ -147,7 +153,7 @@ else()
 endif()
 
 install(TARGETS skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver skeleton_fusion_ros
-  skeleton_fusion_nodelets simulator_node fusion_node evaluation_node simulate_rig fuse_bag evaluate fusion_demo
+  skeleton_fusion_nodelets simulator_node fusion_node xtion_driver_node rig_tf_node evaluation_node simulate_rig fuse_bag evaluate fusion_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -234,6 +240,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_evaluation_sources test/ros/evaluation_sources.test
     test/ros/test_evaluation_sources.cpp)
   target_link_libraries(test_evaluation_sources skeleton_fusion_ros gtest)
+  set(FAKE_NITE2_DIR ${CMAKE_CURRENT_BINARY_DIR}/fake_nite2)
+  configure_file(test/ros/xtion_driver.test.in ${CMAKE_CURRENT_BINARY_DIR}/xtion_driver.test @ONLY)
+  add_rostest_gtest(test_xtion_driver ${CMAKE_CURRENT_BINARY_DIR}/xtion_driver.test
+    test/ros/test_xtion_driver.cpp)
+  target_link_libraries(test_xtion_driver ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_xtion_driver fake_nite2 ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest(test/ros/xtion_driver_without_nite.test DEPENDENCIES test_xtion_driver)
+  target_include_directories(test_xtion_driver PRIVATE include)
   add_rostest_gtest(test_sensor_loss test/ros/fusion_sensor_loss.test test/ros/test_sensor_loss.cpp)
   target_link_libraries(test_sensor_loss skeleton_fusion_ros gtest)
 endif()

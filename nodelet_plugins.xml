@@ -9,4 +9,9 @@
     <description>Time-synchronised fusion of N depth sensors' skeletons and user masks
       (Kalman filters and a Viterbi smoother): fused skeletons, TF frames and markers.</description>
   </class>
+  <class name="skeleton_fusion/XtionDriverNodelet" type="skeleton_fusion::XtionDriverNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>One ASUS Xtion (OpenNI2 device): skeletons and the user map from NiTE2 when it
+      is installed (loaded at run time), else user masks from the depth; camera_info.</description>
+  </class>
 </library>

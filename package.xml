@@ -25,6 +25,7 @@
   <depend>tf2_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
+  <depend>std_srvs</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -1,0 +1,91 @@
+// One Xtion (or any OpenNI2 depth sensor) as the fusion needs it: skeletons, a user mask and
+// camera_info of each capture, all three with the capture's stamp (the device clock mapped to
+// ROS time, driver/device_clock.h) and the frame <sensor>_depth_optical_frame.
+//
+// Skeletons and the user mask come from NiTE2 when it can be loaded (driver/nite2_library.h:
+// ~nite2_path, then $NITE2, $NITE2_REDIST64, the loader's path); otherwise the mask comes from
+// the depth alone (driver/depth_user_segmenter.h) and the skeletons, if ~external_skeletons
+// names a topic, from another detector, re-published in this sensor's frame with each capture.
+// Everything device-side runs on a thread of its own: the constructor (a nodelet's onInit)
+// only reads parameters and starts it; the thread opens the device, retries every second
+// while it cannot, and reopens a device that was unplugged. Nothing calls exit().
+//
+// Parameters (private): ~device_id (#1: the first device; #n, a serial, an OpenNI2 URI, or an
+// .oni file), ~sensor_name (the namespace's last part), ~width ~height ~fps (320 240 30),
+// ~publish_depth (false), ~nite2_path (""), ~use_nite (true), ~external_skeletons (""),
+// ~external_max_age (0.1 s), ~background/{learning_frames, foreground_threshold_mm,
+// min_user_pixels, max_depth_mm, max_users, max_depth_step_mm}.
+// Publishes (in its namespace) skeletons, user_mask (mono8 labels), camera_info and, if asked,
+// depth/image_raw (16UC1, mm). Service ~relearn_background (std_srvs/Empty).
+#pragma once
+
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/driver/depth_user_segmenter.h"
+#include "skeleton_fusion/driver/device_clock.h"
+#include "skeleton_fusion/driver/openni2_device.h"
+
+namespace skeleton_fusion {
+
+namespace driver {
+class Nite2Library;
+class Nite2UserTracker;
+}  // namespace driver
+
+class XtionDriverRos {
+ public:
+  XtionDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~XtionDriverRos();
+
+ private:
+  void run();
+  bool openDevice();
+  void closeDevice();
+  void capture();
+  void publish(const ros::Time& stamp, const std::vector<uint16_t>& labels, int width, int height,
+               SkeletonArray skeletons, const driver::OpenNi2Device::DepthFrame& depth);
+  void onExternalSkeletons(const SkeletonArray::ConstPtr& skeletons);
+  bool onRelearn(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void sleepInterruptibly(double seconds);
+
+  ros::NodeHandle nh_, pnh_;
+  std::string device_id_, sensor_name_, optical_frame_, nite2_path_, external_topic_;
+  driver::OpenNi2Device::DepthMode mode_;
+  bool publish_depth_ = false;
+  bool use_nite_ = true;
+  double external_max_age_ = 0.1;
+
+  ros::Publisher skeletons_publisher_, mask_publisher_, info_publisher_, depth_publisher_;
+  ros::Subscriber external_subscriber_;
+  ros::ServiceServer relearn_service_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+
+  // The device thread's own.
+  driver::OpenNi2Device device_;
+  std::unique_ptr<driver::Nite2Library> nite_;
+  std::unique_ptr<driver::Nite2UserTracker> tracker_;
+  bool nite_tried_ = false;
+  driver::DeviceClockMapper clock_;
+  driver::OpenNi2Device::DepthFrame depth_;
+
+  std::mutex segmenter_mutex_;  // the relearn service and the device thread
+  std::unique_ptr<driver::DepthUserSegmenter> segmenter_;
+  std::mutex external_mutex_;
+  SkeletonArray::ConstPtr external_;  // the latest from the other detector, in our frame
+
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+};
+
+}  // namespace skeleton_fusion

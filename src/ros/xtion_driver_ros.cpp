@@ -1,0 +1,266 @@
+#include "skeleton_fusion/ros/xtion_driver_ros.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <tf2/exceptions.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "skeleton_fusion/driver/nite2_library.h"
+#include "skeleton_fusion/driver/nite2_user_tracker.h"
+#include "skeleton_fusion/ros/conversions.h"
+#include "skeleton_fusion/ros/fusion_params_io.h"
+
+namespace skeleton_fusion {
+
+namespace {
+
+constexpr int kReadTimeoutMs = 200;  // the thread checks for a stop at least this often
+constexpr double kRetryPeriod = 1.0;  // s between attempts to open the device
+
+std::string lastNamespacePart(const std::string& ns) {
+  const size_t slash = ns.find_last_of('/');
+  return slash == std::string::npos ? ns : ns.substr(slash + 1);
+}
+
+}  // namespace
+
+XtionDriverRos::XtionDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  pnh_.param<std::string>("device_id", device_id_, "#1");
+  pnh_.param<std::string>("sensor_name", sensor_name_, lastNamespacePart(nh_.getNamespace()));
+  pnh_.param("publish_depth", publish_depth_, false);
+  pnh_.param<std::string>("nite2_path", nite2_path_, "");
+  pnh_.param("use_nite", use_nite_, true);
+  pnh_.param<std::string>("external_skeletons", external_topic_, "");
+  try {
+    if (sensor_name_.empty()) {
+      throw std::invalid_argument("~sensor_name is empty and the namespace gives none");
+    }
+    mode_.width = static_cast<int>(numberParam(pnh_, "width", mode_.width));
+    mode_.height = static_cast<int>(numberParam(pnh_, "height", mode_.height));
+    mode_.fps = static_cast<int>(numberParam(pnh_, "fps", mode_.fps));
+    external_max_age_ = numberParam(pnh_, "external_max_age", external_max_age_);
+    driver::DepthUserSegmenterParams background;
+    background.learning_frames =
+        static_cast<int>(numberParam(pnh_, "background/learning_frames", background.learning_frames));
+    background.foreground_threshold_mm =
+        numberParam(pnh_, "background/foreground_threshold_mm", background.foreground_threshold_mm);
+    background.min_user_pixels =
+        static_cast<int>(numberParam(pnh_, "background/min_user_pixels", background.min_user_pixels));
+    background.max_depth_mm =
+        static_cast<int>(numberParam(pnh_, "background/max_depth_mm", background.max_depth_mm));
+    background.max_users = static_cast<int>(numberParam(pnh_, "background/max_users", background.max_users));
+    background.max_depth_step_mm =
+        static_cast<int>(numberParam(pnh_, "background/max_depth_step_mm", background.max_depth_step_mm));
+    segmenter_ = std::make_unique<driver::DepthUserSegmenter>(background);  // validates
+  } catch (const std::exception& error) {
+    ROS_FATAL("xtion driver: %s; the driver does not start", error.what());
+    return;
+  }
+  optical_frame_ = sensor_name_ + "_depth_optical_frame";
+
+  skeletons_publisher_ = nh_.advertise<SkeletonArray>("skeletons", 5);
+  mask_publisher_ = nh_.advertise<sensor_msgs::Image>("user_mask", 5);
+  info_publisher_ = nh_.advertise<sensor_msgs::CameraInfo>("camera_info", 5);
+  if (publish_depth_) depth_publisher_ = nh_.advertise<sensor_msgs::Image>("depth/image_raw", 5);
+  relearn_service_ = pnh_.advertiseService("relearn_background", &XtionDriverRos::onRelearn, this);
+  if (!external_topic_.empty()) {
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+    external_subscriber_ =
+        nh_.subscribe(external_topic_, 5, &XtionDriverRos::onExternalSkeletons, this);
+  }
+  thread_ = std::thread(&XtionDriverRos::run, this);
+  ROS_INFO("xtion driver %s: device %s, depth %dx%d at %d Hz, frame %s", sensor_name_.c_str(),
+           device_id_.c_str(), mode_.width, mode_.height, mode_.fps, optical_frame_.c_str());
+}
+
+XtionDriverRos::~XtionDriverRos() {
+  stopping_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void XtionDriverRos::sleepInterruptibly(double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!stopping_ && ros::ok() && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+void XtionDriverRos::run() {
+  while (!stopping_ && ros::ok()) {
+    if (!device_.isOpen() && !openDevice()) {
+      sleepInterruptibly(kRetryPeriod);
+      continue;
+    }
+    capture();
+  }
+  closeDevice();
+}
+
+bool XtionDriverRos::openDevice() {
+  std::string error;
+  if (!device_.open(device_id_, mode_, &error)) {
+    ROS_ERROR_THROTTLE(10.0, "xtion driver %s: %s; retrying every %.0f s", sensor_name_.c_str(),
+                       error.c_str(), kRetryPeriod);
+    return false;
+  }
+  for (const std::string& warning : device_.warnings()) {
+    ROS_WARN("xtion driver %s: %s", sensor_name_.c_str(), warning.c_str());
+  }
+  if (use_nite_ && !nite_tried_) {
+    nite_tried_ = true;  // said once, with every path tried
+    const std::vector<std::string> candidates =
+        driver::nite2CandidatePaths(nite2_path_, driver::Nite2Environment::fromProcess());
+    nite_ = driver::Nite2Library::load(candidates, &error);
+    if (!nite_) {
+      ROS_WARN("xtion driver %s: NiTE2 not loaded, so no skeletons from it; user masks come from "
+               "the depth alone%s. Tried:\n%s", sensor_name_.c_str(),
+               external_topic_.empty() ? "" : " and skeletons from ~external_skeletons", error.c_str());
+    } else {
+      ROS_INFO("xtion driver %s: NiTE %s from %s", sensor_name_.c_str(),
+               nite_->versionString().c_str(), nite_->loadedPath().c_str());
+    }
+  }
+  if (nite_) {
+    tracker_ = std::make_unique<driver::Nite2UserTracker>(*nite_);
+    if (!tracker_->open(device_.nativeDevice(), &error)) {
+      ROS_WARN("xtion driver %s: NiTE2's user tracker did not start (%s); user masks from the "
+               "depth alone", sensor_name_.c_str(), error.c_str());
+      tracker_.reset();
+    }
+  }
+  ROS_INFO("xtion driver %s: opened %s (%s), %s", sensor_name_.c_str(), device_.info().uri.c_str(),
+           device_.info().name.c_str(), tracker_ ? "skeletons from NiTE2" : "no NiTE2 tracker");
+  return true;
+}
+
+void XtionDriverRos::closeDevice() {
+  tracker_.reset();
+  device_.close();
+}
+
+void XtionDriverRos::capture() {
+  std::string error;
+  const driver::OpenNi2Device::ReadResult result = device_.readDepth(kReadTimeoutMs, &depth_, &error);
+  if (result == driver::OpenNi2Device::ReadResult::kDisconnected) {
+    ROS_WARN("xtion driver %s: device lost (%s); reopening", sensor_name_.c_str(), error.c_str());
+    closeDevice();
+    return;
+  }
+  if (result != driver::OpenNi2Device::ReadResult::kFrame) {
+    if (!error.empty()) ROS_WARN_THROTTLE(10.0, "xtion driver %s: %s", sensor_name_.c_str(), error.c_str());
+    return;
+  }
+  const double received = ros::Time::now().toSec();
+  SkeletonArray skeletons;
+  if (tracker_) {
+    driver::TrackedUsersFrame users;
+    if (tracker_->readFrame(&users, &error)) {
+      const ros::Time stamp(clock_.toHost(users.timestamp_us, received));
+      for (const driver::TrackedUser& user : users.users) {
+        if (user.skeleton_tracked) skeletons.skeletons.push_back(toMsg(user.skeleton, user.user_id));
+      }
+      publish(stamp, users.user_map, users.width, users.height, std::move(skeletons), depth_);
+      return;
+    }
+    ROS_WARN_THROTTLE(10.0, "xtion driver %s: NiTE2 frame not read (%s)", sensor_name_.c_str(),
+                      error.c_str());
+    return;
+  }
+  const ros::Time stamp(clock_.toHost(depth_.timestamp_us, received));
+  std::vector<uint16_t> labels;
+  {
+    std::lock_guard<std::mutex> lock(segmenter_mutex_);
+    labels = segmenter_->segment(depth_.depth_mm.data(), depth_.width, depth_.height);
+  }
+  {
+    std::lock_guard<std::mutex> lock(external_mutex_);
+    if (external_ && std::abs((external_->header.stamp - stamp).toSec()) <= external_max_age_) {
+      skeletons.skeletons = external_->skeletons;
+    }
+  }
+  publish(stamp, labels, depth_.width, depth_.height, std::move(skeletons), depth_);
+}
+
+void XtionDriverRos::publish(const ros::Time& stamp, const std::vector<uint16_t>& labels,
+                             int width, int height, SkeletonArray skeletons,
+                             const driver::OpenNi2Device::DepthFrame& depth) {
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = optical_frame_;
+
+  sensor_msgs::Image mask;
+  mask.header = header;
+  mask.width = width;
+  mask.height = height;
+  mask.encoding = "mono8";
+  mask.step = width;
+  mask.data.resize(labels.size());
+  std::transform(labels.begin(), labels.end(), mask.data.begin(),
+                 [](uint16_t label) { return static_cast<uint8_t>(std::min<uint16_t>(label, 255)); });
+
+  // Intrinsics from the fields of view, at the mask's resolution (pixel centres at integers).
+  sensor_msgs::CameraInfo info;
+  info.header = header;
+  info.width = width;
+  info.height = height;
+  const double fx = 0.5 * width / std::tan(0.5 * device_.horizontalFieldOfView());
+  const double fy = 0.5 * height / std::tan(0.5 * device_.verticalFieldOfView());
+  const double cx = 0.5 * (width - 1), cy = 0.5 * (height - 1);
+  info.K = {fx, 0, cx, 0, fy, cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0};
+  info.distortion_model = "plumb_bob";
+  info.D = {0, 0, 0, 0, 0};
+
+  skeletons.header = header;
+  skeletons_publisher_.publish(skeletons);
+  mask_publisher_.publish(mask);
+  info_publisher_.publish(info);
+  if (publish_depth_ && depth_publisher_.getNumSubscribers() > 0) {
+    sensor_msgs::Image image;
+    image.header = header;
+    image.width = depth.width;
+    image.height = depth.height;
+    image.encoding = "16UC1";
+    image.step = 2 * depth.width;
+    image.data.resize(image.step * image.height);
+    std::memcpy(image.data.data(), depth.depth_mm.data(), image.data.size());
+    depth_publisher_.publish(image);
+  }
+}
+
+void XtionDriverRos::onExternalSkeletons(const SkeletonArray::ConstPtr& skeletons) {
+  auto moved = boost::make_shared<SkeletonArray>();
+  moved->header.stamp = skeletons->header.stamp;
+  moved->header.frame_id = optical_frame_;
+  try {
+    const Eigen::Isometry3d to_optical = fromMsg(tf_buffer_.lookupTransform(
+        optical_frame_, skeletons->header.frame_id, skeletons->header.stamp,
+        ros::Duration(0.05)).transform);
+    for (const Skeleton& skeleton : skeletons->skeletons) {
+      moved->skeletons.push_back(
+          toMsg(core::transformed(fromMsg(skeleton), to_optical), skeleton.user_id));
+    }
+  } catch (const tf2::TransformException& error) {
+    ROS_WARN_THROTTLE(5.0, "xtion driver %s: external skeletons in %s not moved to %s (%s)",
+                      sensor_name_.c_str(), skeletons->header.frame_id.c_str(),
+                      optical_frame_.c_str(), error.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(external_mutex_);
+  external_ = moved;
+}
+
+bool XtionDriverRos::onRelearn(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(segmenter_mutex_);
+  segmenter_->reset();
+  ROS_INFO("xtion driver %s: learning the background again", sensor_name_.c_str());
+  return true;
+}
+
+}  // namespace skeleton_fusion

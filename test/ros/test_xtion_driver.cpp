@@ -1,0 +1,102 @@
+// rostest: the Xtion driver nodelet in a manager, on OpenNI2's Dummy device (the real OpenNI2
+// depth path) with the NiTE2 test double (test/driver/fake_nite2.cpp, loaded through the real
+// run-time loading path). Checks every topic, stamp and frame, and the users of the double's
+// scene: user 1 (z 2.5 m) and user 2 (z 3.2 m) with their labels in the mask.
+// With ~nite false (NiTE2 not found) the mask comes from the depth at its resolution, and the
+// Dummy's flat depth holds nobody: no user label, empty skeleton arrays.
+//   ~sensor (xtion_test), ~duration (s, 5), ~nite (true)
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "skeleton_fusion/SkeletonArray.h"
+
+namespace sf = skeleton_fusion;
+
+TEST(XtionDriver, DummyDeviceAndNiteDoubleGiveSynchronisedSkeletonsMasksAndCameraInfo) {
+  ros::NodeHandle nh, pnh("~");
+  std::string sensor = "xtion_test";
+  double duration = 5.0;
+  pnh.param("sensor", sensor, sensor);
+  pnh.param("duration", duration, duration);
+  bool nite = true;
+  pnh.param("nite", nite, nite);
+  const unsigned mask_width = nite ? 64 : 320, mask_height = nite ? 48 : 240;
+
+  std::mutex mutex;
+  std::vector<sf::SkeletonArray::ConstPtr> skeletons;
+  std::vector<sensor_msgs::Image::ConstPtr> masks;
+  std::vector<sensor_msgs::CameraInfo::ConstPtr> infos;
+  auto s1 = nh.subscribe<sf::SkeletonArray>(sensor + "/skeletons", 500,
+      [&](const sf::SkeletonArray::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); skeletons.push_back(m); });
+  auto s2 = nh.subscribe<sensor_msgs::Image>(sensor + "/user_mask", 500,
+      [&](const sensor_msgs::Image::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); masks.push_back(m); });
+  auto s3 = nh.subscribe<sensor_msgs::CameraInfo>(sensor + "/camera_info", 500,
+      [&](const sensor_msgs::CameraInfo::ConstPtr& m) { std::lock_guard<std::mutex> l(mutex); infos.push_back(m); });
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::WallDuration(duration).sleep();
+  spinner.stop();
+
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_GT(masks.size(), 60u) << "the Dummy device runs at 30 Hz";
+  const std::string frame = sensor + "_depth_optical_frame";
+  std::map<double, int> parts;  // stamp -> topics that carried it
+  for (const auto& m : skeletons) ++parts[m->header.stamp.toSec()];
+  for (const auto& m : infos) ++parts[m->header.stamp.toSec()];
+  double previous = 0.0;
+  for (const auto& mask : masks) {
+    EXPECT_EQ(mask->header.frame_id, frame);
+    EXPECT_EQ(mask->encoding, "mono8");
+    EXPECT_EQ(mask->width, mask_width);  // the double's user map, or the depth's size
+    EXPECT_EQ(mask->height, mask_height);
+    const double stamp = mask->header.stamp.toSec();
+    EXPECT_GT(stamp, previous) << "stamps must increase";
+    if (previous > 0.0) EXPECT_NEAR(stamp - previous, 1.0 / 30.0, 0.01);
+    previous = stamp;
+    ++parts[stamp];
+  }
+  // The three messages of a capture share its stamp (all but the edges of the recording).
+  int complete = 0;
+  for (const auto& entry : parts) complete += entry.second == 3 ? 1 : 0;
+  EXPECT_GT(complete, static_cast<int>(masks.size()) - 3);
+  for (const auto& info : infos) {
+    EXPECT_EQ(info->header.frame_id, frame);
+    EXPECT_EQ(info->width, mask_width);
+    EXPECT_NEAR(info->K[0], 0.5 * mask_width / std::tan(29.0 * M_PI / 180.0), 0.5);  // 58 deg
+    EXPECT_DOUBLE_EQ(info->K[2], 0.5 * (mask_width - 1));
+  }
+  // The scene's users: labels in the mask, skeletons at their depths, ids equal to labels.
+  std::set<int> labels;
+  for (const auto& mask : masks) {
+    for (uint8_t value : mask->data) labels.insert(value);
+  }
+  if (!nite) {
+    EXPECT_EQ(labels, std::set<int>{0}) << "nobody in the Dummy's depth";
+    for (const auto& array : skeletons) EXPECT_TRUE(array->skeletons.empty());
+    return;
+  }
+  EXPECT_TRUE(labels.count(1) && labels.count(2)) << "user labels 1 and 2 in the masks";
+  std::map<int, double> depth_of_user;
+  for (const auto& array : skeletons) {
+    EXPECT_EQ(array->header.frame_id, frame);
+    for (const auto& skeleton : array->skeletons) {
+      if (skeleton.confidences[0] > 0.0f) depth_of_user[skeleton.user_id] = skeleton.positions[0].z;
+    }
+  }
+  ASSERT_TRUE(depth_of_user.count(1) && depth_of_user.count(2)) << "skeletons of users 1 and 2";
+  EXPECT_NEAR(depth_of_user[1], 2.5, 0.05);  // head: z 2500 mm + 10 mm per NiTE joint index 0
+  EXPECT_NEAR(depth_of_user[2], 3.2, 0.05);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_xtion_driver");
+  return RUN_ALL_TESTS();
+}
