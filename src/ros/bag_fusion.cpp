@@ -9,10 +9,14 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/core/person_fusion.h"
@@ -31,6 +35,66 @@ struct PendingCapture {
   sensor_msgs::CameraInfo::ConstPtr info;
   bool complete() const { return skeletons && mask && info; }
   int parts() const { return (skeletons ? 1 : 0) + (mask ? 1 : 0) + (info ? 1 : 0); }
+};
+
+// What the reading thread hands to the fusing one: a message to copy, or a group to fuse.
+struct WorkItem {
+  enum Kind { kTf, kSkeletons, kGroup, kEnd } kind = kEnd;
+  std::string topic;
+  ros::Time time;
+  tf2_msgs::TFMessage::ConstPtr tf;
+  SkeletonArray::ConstPtr skeletons;
+  core::FrameGrouper<core::SensorInput>::Group group;
+
+  static WorkItem ofTf(const std::string& topic, const ros::Time& time, tf2_msgs::TFMessage::ConstPtr tf) {
+    WorkItem item;
+    item.kind = kTf;
+    item.topic = topic;
+    item.time = time;
+    item.tf = std::move(tf);
+    return item;
+  }
+  static WorkItem ofSkeletons(const std::string& topic, const ros::Time& time, SkeletonArray::ConstPtr skeletons) {
+    WorkItem item;
+    item.kind = kSkeletons;
+    item.topic = topic;
+    item.time = time;
+    item.skeletons = std::move(skeletons);
+    return item;
+  }
+  static WorkItem ofGroup(core::FrameGrouper<core::SensorInput>::Group group) {
+    WorkItem item;
+    item.kind = kGroup;
+    item.group = std::move(group);
+    return item;
+  }
+  static WorkItem end() { return WorkItem(); }
+};
+
+// A bounded first-in first-out queue between the two threads (bounded: the reader may not
+// run far ahead and fill the memory with masks).
+class WorkQueue {
+ public:
+  void push(WorkItem item) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    not_full_.wait(lock, [this] { return items_.size() < kCapacity; });
+    items_.push_back(std::move(item));
+    not_empty_.notify_one();
+  }
+  WorkItem pop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    not_empty_.wait(lock, [this] { return !items_.empty(); });
+    WorkItem item = std::move(items_.front());
+    items_.pop_front();
+    not_full_.notify_one();
+    return item;
+  }
+
+ private:
+  static constexpr size_t kCapacity = 256;
+  std::mutex mutex_;
+  std::condition_variable not_empty_, not_full_;
+  std::deque<WorkItem> items_;
 };
 
 std::string withoutLeadingSlash(std::string topic) {
@@ -101,98 +165,134 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
     methods.push_back({"/fusion/" + name + "/skeletons", std::make_unique<core::PersonFusion>(params)});
   }
 
-  rosbag::Bag output(options.output, rosbag::bagmode::Write);
-  output.setCompression(rosbag::compression::LZ4);
-  auto fuse = [&](const core::FrameGrouper<core::SensorInput>::Group& group) {
-    ++summary.groups;
-    const std::vector<core::SensorInput> inputs = core::sensorInputsOf(group, sensor_count);
-    for (size_t m = 0; m < methods.size(); ++m) {
-      SkeletonArray fused;
-      fused.header.stamp = ros::Time(group.stamp);
-      fused.header.frame_id = options.world_frame;
-      for (const core::PersonEstimate& estimate : methods[m].fusion->process(group.stamp, inputs)) {
-        if (estimate.output.valid) fused.skeletons.push_back(toMsg(estimate.output.skeleton, estimate.track_id));
+  // Two threads, so that reading the bag (LZ4, deserialising, pairing, grouping) and fusing
+  // run at once: the reader hands groups and messages to copy, in bag order, to this thread,
+  // which alone fuses and writes. The output is the same as with one thread.
+  WorkQueue queue;
+  std::string reader_error;
+  std::thread reader([&]() {
+    try {
+      std::vector<std::map<ros::Time, PendingCapture>> pending(sensor_count);
+      std::vector<uint16_t> user_ids(sensor_count, 0);
+      const long total = static_cast<long>(all.size());
+      long done = 0;
+      auto hand_over = [&](std::vector<core::FrameGrouper<core::SensorInput>::Group> groups) {
+        for (auto& group : groups) queue.push(WorkItem::ofGroup(std::move(group)));
+      };
+      for (const rosbag::MessageInstance& message : all) {
+        if (progress && ++done % 500 == 0) progress(done, total);
+        const std::string& topic = message.getTopic();
+        if (topic == "/tf_static" || topic == "/tf") {
+          if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
+            if (topic == "/tf") {
+              for (const auto& transform : tf->transforms) transforms.setTransform(transform, "bag", false);
+            }
+            queue.push(WorkItem::ofTf(topic, message.getTime(), tf));
+          }
+          continue;
+        }
+        if (topic == "/mocap/skeletons") {
+          if (auto truth = message.instantiate<SkeletonArray>()) {
+            queue.push(WorkItem::ofSkeletons(topic, message.getTime(), truth));
+          }
+          continue;
+        }
+        const auto found = sensor_topics.find(topic);
+        if (found == sensor_topics.end()) continue;
+        const int sensor = found->second.first;
+        ros::Time stamp;
+        PendingCapture* capture = nullptr;
+        if (found->second.second == 0) {
+          auto skeletons = message.instantiate<SkeletonArray>();
+          if (!skeletons) continue;
+          queue.push(WorkItem::ofSkeletons(topic, message.getTime(), skeletons));
+          stamp = skeletons->header.stamp;
+          capture = &pending[sensor][stamp];
+          capture->skeletons = skeletons;
+        } else if (found->second.second == 1) {
+          auto mask = message.instantiate<sensor_msgs::Image>();
+          if (!mask) continue;
+          stamp = mask->header.stamp;
+          capture = &pending[sensor][stamp];
+          capture->mask = mask;
+        } else {
+          auto info = message.instantiate<sensor_msgs::CameraInfo>();
+          if (!info) continue;
+          stamp = info->header.stamp;
+          capture = &pending[sensor][stamp];
+          capture->info = info;
+        }
+        if (capture->complete()) {
+          ++summary.captures;
+          try {
+            const geometry_msgs::TransformStamped to_world = transforms.lookupTransform(
+                options.world_frame, capture->skeletons->header.frame_id, stamp);
+            core::SensorInput input =
+                sensorInputFromMessages(*capture->skeletons, *capture->mask, *capture->info,
+                                        fromMsg(to_world.transform), &user_ids[sensor]);
+            grouper.add(sensor, stamp.toSec(), std::move(input), message.getTime().toSec());
+          } catch (const tf2::TransformException&) {
+            ++summary.no_transform;
+          } catch (const std::invalid_argument&) {
+            ++summary.bad_captures;
+          }
+          pending[sensor].erase(stamp);
+        }
+        // Partners that have not come within a second never will.
+        auto& waiting = pending[sensor];
+        while (!waiting.empty() && waiting.begin()->first + ros::Duration(1.0) < stamp) {
+          summary.unpaired += waiting.begin()->second.parts();
+          waiting.erase(waiting.begin());
+        }
+        hand_over(grouper.poll(message.getTime().toSec()));
       }
-      // An empty array says "nobody fused at this instant": the evaluation counts it a miss.
-      output.write(methods[m].topic, fused.header.stamp, fused);
-      if (m == 0 && !fused.skeletons.empty()) ++summary.fused;
+      // Whatever is still open goes out as it is.
+      hand_over(grouper.poll(all.getEndTime().toSec() + 10.0));
+      for (const auto& waiting : pending) {
+        for (const auto& entry : waiting) summary.unpaired += entry.second.parts();
+      }
+      if (progress) progress(total, total);
+    } catch (const std::exception& error) {
+      reader_error = error.what();
     }
-  };
+    queue.push(WorkItem::end());
+  });
 
-  std::vector<std::map<ros::Time, PendingCapture>> pending(sensor_count);
-  std::vector<uint16_t> user_ids(sensor_count, 0);
-  const long total = static_cast<long>(all.size());
-  long done = 0;
-  for (const rosbag::MessageInstance& message : all) {
-    if (progress && ++done % 500 == 0) progress(done, total);
-    const std::string& topic = message.getTopic();
-    if (topic == "/tf_static" || topic == "/mocap/skeletons") {
-      output.write(topic, message.getTime(), message);
-      continue;
-    }
-    if (topic == "/tf") {
-      if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
-        for (const auto& transform : tf->transforms) transforms.setTransform(transform, "bag", false);
+  try {
+    rosbag::Bag output(options.output, rosbag::bagmode::Write);
+    output.setCompression(rosbag::compression::LZ4);
+    for (WorkItem item = queue.pop(); item.kind != WorkItem::kEnd; item = queue.pop()) {
+      if (item.kind == WorkItem::kTf) {
+        output.write(item.topic, item.time, *item.tf);
+        continue;
       }
-      output.write(topic, message.getTime(), message);
-      continue;
-    }
-    const auto found = sensor_topics.find(topic);
-    if (found == sensor_topics.end()) continue;
-    const int sensor = found->second.first;
-    ros::Time stamp;
-    PendingCapture* capture = nullptr;
-    if (found->second.second == 0) {
-      auto skeletons = message.instantiate<SkeletonArray>();
-      if (!skeletons) continue;
-      output.write(topic, message.getTime(), message);
-      stamp = skeletons->header.stamp;
-      capture = &pending[sensor][stamp];
-      capture->skeletons = skeletons;
-    } else if (found->second.second == 1) {
-      auto mask = message.instantiate<sensor_msgs::Image>();
-      if (!mask) continue;
-      stamp = mask->header.stamp;
-      capture = &pending[sensor][stamp];
-      capture->mask = mask;
-    } else {
-      auto info = message.instantiate<sensor_msgs::CameraInfo>();
-      if (!info) continue;
-      stamp = info->header.stamp;
-      capture = &pending[sensor][stamp];
-      capture->info = info;
-    }
-    if (capture->complete()) {
-      ++summary.captures;
-      try {
-        const geometry_msgs::TransformStamped to_world = transforms.lookupTransform(
-            options.world_frame, capture->skeletons->header.frame_id, stamp);
-        core::SensorInput input =
-            sensorInputFromMessages(*capture->skeletons, *capture->mask, *capture->info,
-                                    fromMsg(to_world.transform), &user_ids[sensor]);
-        grouper.add(sensor, stamp.toSec(), std::move(input), message.getTime().toSec());
-      } catch (const tf2::TransformException&) {
-        ++summary.no_transform;
-      } catch (const std::invalid_argument&) {
-        ++summary.bad_captures;
+      if (item.kind == WorkItem::kSkeletons) {
+        output.write(item.topic, item.time, *item.skeletons);
+        continue;
       }
-      pending[sensor].erase(stamp);
+      ++summary.groups;
+      const std::vector<core::SensorInput> inputs = core::sensorInputsOf(item.group, sensor_count);
+      for (size_t m = 0; m < methods.size(); ++m) {
+        SkeletonArray fused;
+        fused.header.stamp = ros::Time(item.group.stamp);
+        fused.header.frame_id = options.world_frame;
+        for (const core::PersonEstimate& estimate : methods[m].fusion->process(item.group.stamp, inputs)) {
+          if (estimate.output.valid) fused.skeletons.push_back(toMsg(estimate.output.skeleton, estimate.track_id));
+        }
+        // An empty array says "nobody fused at this instant": the evaluation counts it a miss.
+        output.write(methods[m].topic, fused.header.stamp, fused);
+        if (m == 0 && !fused.skeletons.empty()) ++summary.fused;
+      }
     }
-    // Partners that have not come within a second never will.
-    auto& waiting = pending[sensor];
-    while (!waiting.empty() && waiting.begin()->first + ros::Duration(1.0) < stamp) {
-      summary.unpaired += waiting.begin()->second.parts();
-      waiting.erase(waiting.begin());
+  } catch (...) {
+    // Let the reader finish (it blocks on a full queue otherwise), then report.
+    for (WorkItem item = queue.pop(); item.kind != WorkItem::kEnd; item = queue.pop()) {
     }
-    for (const auto& group : grouper.poll(message.getTime().toSec())) fuse(group);
+    reader.join();
+    throw;
   }
-  // Whatever is still open goes out as it is.
-  for (const auto& group : grouper.poll(all.getEndTime().toSec() + 10.0)) fuse(group);
-  for (const auto& waiting : pending) {
-    for (const auto& entry : waiting) summary.unpaired += entry.second.parts();
-  }
-  if (progress) progress(total, total);
-  output.close();
+  reader.join();
+  if (!reader_error.empty()) throw std::runtime_error(options.input + ": " + reader_error);
   return summary;
 }
 
