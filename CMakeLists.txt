@@ -235,6 +235,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_fusion_graph test/ros/fusion_graph.test test/ros/test_fusion_graph.cpp)
   target_link_libraries(test_fusion_graph skeleton_fusion_ros gtest)
   add_rostest(test/ros/fusion_missing_sensor.test DEPENDENCIES test_fusion_graph)
+  # A simulated bag for the playback test, written at build time.
+  set(PLAYBACK_BAG ${CMAKE_CURRENT_BINARY_DIR}/playback_walk_circle.bag)
+  add_custom_command(OUTPUT ${PLAYBACK_BAG}
+    COMMAND simulate_rig --motion builtin:walk_circle --duration 20 --output ${PLAYBACK_BAG}
+    DEPENDS simulate_rig COMMENT "Simulating the playback test's bag")
+  add_custom_target(playback_bag ALL DEPENDS ${PLAYBACK_BAG})
+  configure_file(test/ros/fusion_playback.test.in ${CMAKE_CURRENT_BINARY_DIR}/fusion_playback.test @ONLY)
+  add_rostest(${CMAKE_CURRENT_BINARY_DIR}/fusion_playback.test DEPENDENCIES test_fusion_graph playback_bag)
   add_rostest(test/ros/fusion_one_sensor.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_ten_sensors.test DEPENDENCIES test_fusion_graph)
   add_rostest_gtest(test_evaluation_sources test/ros/evaluation_sources.test

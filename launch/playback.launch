@@ -5,9 +5,10 @@
   <arg name="sensors" default="[xtion1, xtion2, xtion3]" doc="sensor namespaces of the bag (YAML list)"/>
   <arg name="params" default="$(find skeleton_fusion)/config/fusion.yaml" doc="fusion parameters"/>
   <arg name="rviz" default="false" doc="open rviz"/>
+  <arg name="stop_at_end" default="true" doc="shut everything down when the bag has been played"/>
 
   <param name="use_sim_time" value="true"/>
-  <node pkg="rosbag" type="play" name="player" output="screen" required="true"
+  <node pkg="rosbag" type="play" name="player" output="screen" required="$(arg stop_at_end)"
         args="--clock --rate $(arg rate) $(arg bag)"/>
   <include file="$(find skeleton_fusion)/launch/fusion.launch">
     <arg name="sensors" value="$(arg sensors)"/>
