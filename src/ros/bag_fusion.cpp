@@ -21,6 +21,7 @@
 #include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/core/person_fusion.h"
 #include "skeleton_fusion/ros/conversions.h"
+#include "skeleton_fusion/ros/simulation_bag.h"
 
 namespace skeleton_fusion {
 
@@ -169,6 +170,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
   // run at once: the reader hands groups and messages to copy, in bag order, to this thread,
   // which alone fuses and writes. The output is the same as with one thread.
   WorkQueue queue;
+  const auto latched_header = latchedTfStaticHeader();
   std::string reader_error;
   std::thread reader([&]() {
     try {
@@ -263,7 +265,12 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
     output.setCompression(rosbag::compression::LZ4);
     for (WorkItem item = queue.pop(); item.kind != WorkItem::kEnd; item = queue.pop()) {
       if (item.kind == WorkItem::kTf) {
-        output.write(item.topic, item.time, *item.tf);
+        // /tf_static latched (see latchedTfStaticHeader), so that the output plays alike.
+        if (item.topic == "/tf_static") {
+          output.write(item.topic, item.time, *item.tf, latched_header);
+        } else {
+          output.write(item.topic, item.time, *item.tf);
+        }
         continue;
       }
       if (item.kind == WorkItem::kSkeletons) {

@@ -4,9 +4,9 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "skeleton_fusion/ros/simulation_messages.h"
-#include <stdexcept>
 
 namespace skeleton_fusion {
 
@@ -26,7 +26,7 @@ SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
   bag.setCompression(options.compress ? rosbag::compression::LZ4 : rosbag::compression::Uncompressed);
   tf2_msgs::TFMessage tf_static;
   tf_static.transforms = sensorTransforms(rig, simulationTime(0.0));
-  bag.write("/tf_static", simulationTime(0.0), tf_static);
+  bag.write("/tf_static", simulationTime(0.0), tf_static, latchedTfStaticHeader());
 
   SimulationBagSummary summary;
   summary.motion_name = motion.name;

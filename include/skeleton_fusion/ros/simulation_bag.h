@@ -3,6 +3,10 @@
 // <sensor>/depth/image_raw (optional), /mocap/skeletons (ground truth), /tf_static.
 #pragma once
 
+#include <ros/message_traits.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <boost/make_shared.hpp>
 #include <functional>
 #include <string>
 
@@ -24,6 +28,21 @@ struct SimulationBagSummary {
   long captures = 0;
   long mocap_frames = 0;
 };
+
+// The connection header of a latched /tf_static in a bag (as tf2's static broadcaster
+// publishes it), so that rosbag play latches it too and a node that subscribes after the bag's
+// first instant still gets the transforms. rosbag takes the type, md5sum and definition from
+// a given header, so they are filled in.
+inline boost::shared_ptr<ros::M_string> latchedTfStaticHeader() {
+  auto header = boost::make_shared<ros::M_string>();
+  (*header)["topic"] = "/tf_static";
+  (*header)["type"] = ros::message_traits::datatype<tf2_msgs::TFMessage>();
+  (*header)["md5sum"] = ros::message_traits::md5sum<tf2_msgs::TFMessage>();
+  (*header)["message_definition"] = ros::message_traits::definition<tf2_msgs::TFMessage>();
+  (*header)["callerid"] = "/skeleton_fusion";
+  (*header)["latching"] = "1";
+  return header;
+}
 
 // progress(done, total) is called after each capture. Throws std::exception subclasses with a
 // message naming the bad file, key or value.
