@@ -8,18 +8,11 @@ PersonFusion::PersonFusion(const FusionParams& params) : params_(params) {
   tracks_.push_back({1, std::make_unique<FusionEngine>(params)});
 }
 
-std::vector<std::vector<SensorInput>> PersonFusion::associate(
-    const std::vector<SensorInput>& inputs) {
-  return {inputs};  // one person: everything any sensor sees is track 1
-}
-
 std::vector<PersonEstimate> PersonFusion::process(double stamp,
                                                   const std::vector<SensorInput>& inputs) {
-  const std::vector<std::vector<SensorInput>> per_track = associate(inputs);
+  // The association: one person, so everything any sensor sees is track 1's.
   std::vector<PersonEstimate> estimates;
-  for (size_t t = 0; t < tracks_.size() && t < per_track.size(); ++t) {
-    estimates.push_back({tracks_[t].id, tracks_[t].engine->process(stamp, per_track[t])});
-  }
+  estimates.push_back({tracks_.front().id, tracks_.front().engine->process(stamp, inputs)});
   return estimates;
 }
 

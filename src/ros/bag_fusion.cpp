@@ -278,12 +278,13 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
         continue;
       }
       ++summary.groups;
-      const std::vector<core::SensorInput> inputs = core::sensorInputsOf(item.group, sensor_count);
+      const double stamp = item.group.stamp;
+      const std::vector<core::SensorInput> inputs = core::sensorInputsOf(std::move(item.group), sensor_count);
       for (size_t m = 0; m < methods.size(); ++m) {
         SkeletonArray fused;
-        fused.header.stamp = ros::Time(item.group.stamp);
+        fused.header.stamp = ros::Time(stamp);
         fused.header.frame_id = options.world_frame;
-        for (const core::PersonEstimate& estimate : methods[m].fusion->process(item.group.stamp, inputs)) {
+        for (const core::PersonEstimate& estimate : methods[m].fusion->process(stamp, inputs)) {
           if (estimate.output.valid) fused.skeletons.push_back(toMsg(estimate.output.skeleton, estimate.track_id));
         }
         // An empty array says "nobody fused at this instant": the evaluation counts it a miss.

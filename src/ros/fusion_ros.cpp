@@ -212,15 +212,17 @@ void FusionRos::work() {
         ROS_ERROR("fusion: parameters not applied: %s", error.what());
       }
     }
-    for (const Group& group : groups) fuse(group);
+    for (Group& group : groups) fuse(std::move(group));
   }
 }
 
-void FusionRos::fuse(const Group& group) {
-  const std::vector<core::PersonEstimate> estimates =
-      fusion_->process(group.stamp, core::sensorInputsOf(group, static_cast<int>(sensor_names_.size())));
+void FusionRos::fuse(Group&& group) {
+  const double stamp = group.stamp, last_arrival = group.last_arrival;
+  const std::vector<core::SensorInput> inputs =
+      core::sensorInputsOf(std::move(group), static_cast<int>(sensor_names_.size()));
+  const std::vector<core::PersonEstimate> estimates = fusion_->process(stamp, inputs);
   std_msgs::Header header;
-  header.stamp = ros::Time(group.stamp);
+  header.stamp = ros::Time(stamp);
   header.frame_id = world_frame_;
   SkeletonArray fused;
   fused.header = header;
@@ -268,30 +270,30 @@ void FusionRos::fuse(const Group& group) {
   }
   if (want_markers) {
     if (publish_sensor_markers_) {
-      for (const auto& member : group.members) {
-        if (!member.second.has_skeleton) continue;
-        appendSkeletonMarkers(member.second.skeleton, header, sensor_names_[member.first], 0,
+      for (size_t k = 0; k < inputs.size(); ++k) {
+        if (!inputs[k].has_skeleton) continue;
+        appendSkeletonMarkers(inputs[k].skeleton, header, sensor_names_[k], 0,
                               colour(0.5f, 0.5f, 0.9f, 0.6f), 0.2, &markers);
       }
     }
     if (!markers.markers.empty()) markers_publisher_.publish(markers);
   }
-  if (debug_publisher_.getNumSubscribers() > 0) publishDebugImage(group, header, first_fused);
+  if (debug_publisher_.getNumSubscribers() > 0) publishDebugImage(inputs, header, first_fused);
 
   std::lock_guard<std::mutex> lock(mutex_);
   if (!fused.skeletons.empty()) {
     ++published_;
-    latencies_.add(ros::WallTime::now().toSec() - group.last_arrival);
+    latencies_.add(ros::WallTime::now().toSec() - last_arrival);
   }
   engine_stats_ = fusion_->tracks().front().engine->stats();
 }
 
-void FusionRos::publishDebugImage(const Group& group, const std_msgs::Header& header,
-                                  const core::Skeleton* fused) {
-  std::vector<core::OverlayView> views(sensor_names_.size());
-  for (const auto& member : group.members) {
-    views[member.first].mask = member.second.mask;
-    views[member.first].camera = member.second.camera;
+void FusionRos::publishDebugImage(const std::vector<core::SensorInput>& inputs,
+                                  const std_msgs::Header& header, const core::Skeleton* fused) {
+  std::vector<core::OverlayView> views(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    views[k].mask = inputs[k].mask;
+    views[k].camera = inputs[k].camera;
   }
   const core::RgbImage overlay = core::debugOverlay(views, fused ? *fused : core::Skeleton(),
                                                     fused != nullptr, renderer_, debug_image_width_);

@@ -1,8 +1,9 @@
 // One fusion engine per tracked person, behind an association step that says which sensor
 // input belongs to which person. For now the association knows one person: every sensor's
-// input is that person (the driver picks, per sensor, the user it follows), and the person
-// keeps track id 1 for the life of the component. Ids, TF frame names and markers are per
-// track already, so that the several-people issue only has to replace associate().
+// input is that person (the driver picks, per sensor, the user it follows), passed on without
+// a copy, and the person keeps track id 1 for the life of the component. Ids, TF frame names
+// and markers are per track already, so that the several-people issue only has to replace
+// the association in process().
 #pragma once
 
 #include <memory>
@@ -41,19 +42,17 @@ class PersonFusion {
   const std::vector<Track>& tracks() const { return tracks_; }
 
  private:
-  // Which of `inputs` belong to each track: per track, one entry per sensor.
-  std::vector<std::vector<SensorInput>> associate(const std::vector<SensorInput>& inputs);
-
   FusionParams params_;
   std::vector<Track> tracks_;
 };
 
 // The inputs of one grouped instant spread over `sensor_count` slots by sensor index
-// (Group: core::FrameGrouper<SensorInput>::Group); absent sensors stay empty.
+// (Group: core::FrameGrouper<SensorInput>::Group); absent sensors stay empty. The frames are
+// moved out of the group (a mask is tens of kilobytes, three to sixteen of them a frame).
 template <typename Group>
-std::vector<SensorInput> sensorInputsOf(const Group& group, int sensor_count) {
+std::vector<SensorInput> sensorInputsOf(Group&& group, int sensor_count) {
   std::vector<SensorInput> inputs(sensor_count);
-  for (const auto& member : group.members) inputs[member.first] = member.second;
+  for (auto& member : group.members) inputs[member.first] = std::move(member.second);
   return inputs;
 }
 

@@ -91,9 +91,9 @@ class FusionRos {
                  const sensor_msgs::CameraInfo::ConstPtr& info);
   void onReconfigure(FusionConfig& config, uint32_t level);
   void work();
-  void fuse(const Group& group);
-  void publishDebugImage(const Group& group, const std_msgs::Header& header,
-                         const core::Skeleton* fused);
+  void fuse(Group&& group);  // the group's frames are moved out
+  void publishDebugImage(const std::vector<core::SensorInput>& inputs,
+                         const std_msgs::Header& header, const core::Skeleton* fused);
   void diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& status);
 
