@@ -44,7 +44,6 @@ add_library(skeleton_fusion_core
   src/core/person_fusion.cpp
   src/core/debug_overlay.cpp
   src/core/recent_samples.cpp
-  src/core/joint_error_stats.cpp
   src/core/synthetic_scene.cpp)
 target_include_directories(skeleton_fusion_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -168,7 +167,7 @@ if(CATKIN_ENABLE_TESTING)
       test_skeleton_model test_pinhole_camera test_binary_mask test_silhouette_renderer
       test_observation_model test_dynamic_model test_joint_kalman_filter
       test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
-      test_joint_error_stats test_synthetic_scene test_frame_grouper test_person_fusion
+      test_synthetic_scene test_frame_grouper test_person_fusion
       test_debug_overlay test_recent_samples)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_core gtest_main)

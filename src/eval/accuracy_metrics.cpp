@@ -27,9 +27,9 @@ double percentile(const std::vector<double>& sorted, double p) {
 void fillErrorFigures(const std::vector<double>& sorted, long misses, AccuracyFigures& figures) {
   figures.misses = misses;
   figures.count = static_cast<long>(sorted.size()) + misses;
-  for (size_t level = 0; level < core::kErrorThresholds.size(); ++level) {
+  for (size_t level = 0; level < kErrorThresholds.size(); ++level) {
     const long within = std::upper_bound(sorted.begin(), sorted.end(),
-                                         core::kErrorThresholds[level]) - sorted.begin();
+                                         kErrorThresholds[level]) - sorted.begin();
     figures.within[level] =
         figures.count > 0 ? static_cast<double>(within) / static_cast<double>(figures.count) : kNaN;
   }

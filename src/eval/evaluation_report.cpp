@@ -26,9 +26,9 @@ std::string number(double value, const std::string& missing) {
   return stream.str();
 }
 
-// "50", "100", ... from core::kErrorThresholds.
+// "50", "100", ... from kErrorThresholds.
 std::string thresholdMillimetres(size_t level) {
-  return std::to_string(std::lround(core::kErrorThresholds[level] * kMillimetresPerMetre));
+  return std::to_string(std::lround(kErrorThresholds[level] * kMillimetresPerMetre));
 }
 
 std::string jsonString(const std::string& text) {
@@ -61,7 +61,7 @@ std::string jsonNumber(double value) { return number(value, "null"); }
 // The keys shared by a row and its joints, without braces.
 std::string jsonFigures(const AccuracyFigures& figures) {
   std::string json = "\"within_mm\": {";
-  for (size_t level = 0; level < core::kErrorThresholds.size(); ++level) {
+  for (size_t level = 0; level < kErrorThresholds.size(); ++level) {
     if (level > 0) json += ", ";
     json += "\"" + thresholdMillimetres(level) + "\": " + jsonNumber(figures.within[level]);
   }
@@ -123,7 +123,7 @@ std::string tableCell(const std::string& text, int width) {
 
 std::string reportTable(const std::vector<ReportRow>& rows) {
   std::vector<std::string> headers;
-  for (size_t level = 0; level < core::kErrorThresholds.size(); ++level) {
+  for (size_t level = 0; level < kErrorThresholds.size(); ++level) {
     headers.push_back("<=" + thresholdMillimetres(level) + "mm%");
   }
   for (const char* header : {"mpjpe_mm", "median_mm", "p95_mm", "max_mm", "swaps",
@@ -190,7 +190,7 @@ std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, lon
 
 std::string reportCsv(const std::vector<ReportRow>& rows) {
   std::string csv = "name,joint";
-  for (size_t level = 0; level < core::kErrorThresholds.size(); ++level) {
+  for (size_t level = 0; level < kErrorThresholds.size(); ++level) {
     csv += ",within_" + thresholdMillimetres(level);
   }
   csv += ",mpjpe_mm,median_mm,p95_mm,max_mm,swaps,jitter,bone_std_mm,count,misses\n";

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "skeleton_fusion/core/fusion_engine.h"
-#include "skeleton_fusion/core/joint_error_stats.h"
+#include "skeleton_fusion/eval/accuracy_metrics.h"
 #include "skeleton_fusion/ros/fusion_params_io.h"
 #include "skeleton_fusion/sim/simulation_spec.h"
 
@@ -90,12 +90,12 @@ bool parseOptions(int argc, char** argv, Options* options) {
   return true;
 }
 
-void printRow(const std::string& name, const core::JointErrorStats& stats, double microseconds) {
+void printRow(const std::string& name, const skeleton_fusion::eval::AccuracyAccumulator& stats,
+              double microseconds) {
+  const skeleton_fusion::eval::AccuracyFigures figures = stats.summary().overall;
   std::printf("%-16s", name.c_str());
-  for (double threshold : core::kErrorThresholds) {
-    std::printf(" %7.1f%%", 100.0 * stats.fractionWithin(threshold));
-  }
-  std::printf(" %9.1f", 1000.0 * stats.meanError());
+  for (double within : figures.within) std::printf(" %7.1f%%", 100.0 * within);
+  std::printf(" %9.1f", 1000.0 * figures.mpjpe);
   if (microseconds >= 0.0) std::printf(" %10.0f", microseconds);
   std::printf("\n");
 }
@@ -142,8 +142,9 @@ int main(int argc, char** argv) {
       params.method = core::parseFusionMethod(method);
       engines.emplace_back(params);
     }
-    std::vector<core::JointErrorStats> sensor_stats(sensor_count), method_stats(methods.size());
-    core::JointErrorStats best_sensor_stats;
+    using skeleton_fusion::eval::AccuracyAccumulator;
+    std::vector<AccuracyAccumulator> sensor_stats(sensor_count), method_stats(methods.size());
+    AccuracyAccumulator best_sensor_stats;
     std::vector<double> method_seconds(methods.size(), 0.0);
 
     // One capture per sensor makes a frame (the sensors run at one rate, phases within a period).
@@ -164,10 +165,10 @@ int main(int argc, char** argv) {
         time += member.capture_time / group.size();
         const core::Skeleton truth = simulator.truthAt(member.capture_time);
         if (!inputs.back().has_skeleton) {
-          sensor_stats[member.sensor].addMissing(truth);
+          sensor_stats[member.sensor].addMissing(member.capture_time, truth);
           continue;
         }
-        sensor_stats[member.sensor].add(inputs.back().skeleton, truth);
+        sensor_stats[member.sensor].add(member.capture_time, inputs.back().skeleton, truth);
         const double error = core::meanJointDistance(inputs.back().skeleton, truth);
         if (error < best_error) {
           best_error = error;
@@ -176,9 +177,9 @@ int main(int argc, char** argv) {
       }
       const core::Skeleton truth = simulator.truthAt(time);
       if (best >= 0) {
-        best_sensor_stats.add(inputs[best].skeleton, truth);
+        best_sensor_stats.add(time, inputs[best].skeleton, truth);
       } else {
-        best_sensor_stats.addMissing(truth);
+        best_sensor_stats.addMissing(time, truth);
       }
       for (size_t m = 0; m < engines.size(); ++m) {
         const auto start = std::chrono::steady_clock::now();
@@ -186,9 +187,9 @@ int main(int argc, char** argv) {
         method_seconds[m] +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (output.valid) {
-          method_stats[m].add(output.skeleton, truth);
+          method_stats[m].add(time, output.skeleton, truth);
         } else {
-          method_stats[m].addMissing(truth);
+          method_stats[m].addMissing(time, truth);
         }
       }
       group.clear();

@@ -35,10 +35,12 @@
 #include <array>
 #include <vector>
 
-#include "skeleton_fusion/core/joint_error_stats.h"
 #include "skeleton_fusion/core/skeleton_model.h"
 
 namespace skeleton_fusion::eval {
+
+// The paper's Figure 4 thresholds: a joint estimate within each counts (cumulative).
+constexpr std::array<double, 4> kErrorThresholds = {0.05, 0.10, 0.15, 0.20};  // metres
 
 struct AccuracyOptions {
   double swap_margin = 0.05;     // m, see the swap criteria above (>= 0)
@@ -49,8 +51,8 @@ struct AccuracyOptions {
 struct AccuracyFigures {
   long count = 0;   // truth joints scored, estimated or missed: the fractions' denominator
   long misses = 0;  // of those, the ones without an estimate
-  // Fraction of `count` within each of core::kErrorThresholds (cumulative).
-  std::array<double, core::kErrorThresholds.size()> within{};
+  // Fraction of `count` within each of kErrorThresholds (cumulative).
+  std::array<double, kErrorThresholds.size()> within{};
   double mpjpe = 0.0;  // mean error over the existing estimates
   double median = 0.0;
   double p95 = 0.0;
