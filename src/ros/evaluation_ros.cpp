@@ -293,7 +293,7 @@ void EvaluationRos::onEstimate(const std::string& topic, const SkeletonArray::Co
 
 void EvaluationRos::summarise(const ros::TimerEvent&) {
   eval::EvaluationResult result;
-  long truth_samples, estimates;
+  long truth_samples, estimates, no_transform;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (source_ == TruthSource::kPose || source_ == TruthSource::kPoint) {
@@ -306,6 +306,7 @@ void EvaluationRos::summarise(const ros::TimerEvent&) {
     result = session_->result();
     truth_samples = truth_samples_;
     estimates = estimates_;
+    no_transform = no_transform_;
   }
   std_msgs::String summary;
   summary.data = eval::reportJson(result.rows, result.latency, result.frames);
@@ -324,8 +325,8 @@ void EvaluationRos::summarise(const ros::TimerEvent&) {
              100 * f.within[0], 100 * f.within[1], 100 * f.within[2], 100 * f.within[3],
              1e3 * f.mpjpe, truth_samples, estimates, 1e3 * result.latency);
   }
-  if (no_transform_ > 0) {
-    ROS_WARN_THROTTLE(60.0, "evaluation: %ld estimates had no transform to %s", no_transform_,
+  if (no_transform > 0) {
+    ROS_WARN_THROTTLE(60.0, "evaluation: %ld estimates had no transform to %s", no_transform,
                       world_frame_.c_str());
   }
 }

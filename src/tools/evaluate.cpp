@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "number_flag.h"
 #include "progress_bar.h"
 #include "skeleton_fusion/eval/evaluation_report.h"
 #include "skeleton_fusion/ros/bag_evaluation.h"
@@ -26,16 +27,6 @@ void usage() {
                "                   (default) estimates it from the sensors' raw skeletons\n"
                "  --latency-range  s, the search covers -S..S (default 0.25)\n"
                "  --plot           bars per threshold per row, as the paper's Figure 4\n";
-}
-
-bool parseNumber(const std::string& flag, const std::string& text, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0') {
-    std::cerr << "evaluate: " << flag << " needs a number, not '" << text << "'\n";
-    return false;
-  }
-  return true;
 }
 
 bool writeFile(const std::string& path, const std::string& text) {
@@ -74,10 +65,10 @@ int main(int argc, char** argv) {
       plot_path = value;
     } else if (flag == "--latency") {
       if (value == "auto") continue;
-      if (!parseNumber(flag, value, &number)) return 2;
+      if (!skeleton_fusion::parseNumberFlag("evaluate", flag, value, &number)) return 2;
       options.evaluation.fixed_latency = number;
     } else if (flag == "--latency-range") {
-      if (!parseNumber(flag, value, &number)) return 2;
+      if (!skeleton_fusion::parseNumberFlag("evaluate", flag, value, &number)) return 2;
       if (!(number > 0.0)) {
         std::cerr << "evaluate: --latency-range " << value << " must be positive\n";
         return 2;

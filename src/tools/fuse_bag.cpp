@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "number_flag.h"
 #include "progress_bar.h"
 #include "skeleton_fusion/ros/bag_fusion.h"
 #include "skeleton_fusion/ros/fusion_params_io.h"
@@ -52,7 +53,6 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string value = argv[++i];
-    char* end = nullptr;
     if (flag == "--input") {
       options.input = value;
     } else if (flag == "--output") {
@@ -66,11 +66,8 @@ int main(int argc, char** argv) {
     } else if (flag == "--world-frame") {
       options.world_frame = value;
     } else if (flag == "--sync-window" || flag == "--max-wait") {
-      const double number = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || *end != '\0') {
-        std::cerr << "fuse_bag: " << flag << " needs a number, not '" << value << "'\n";
-        return 2;
-      }
+      double number = 0.0;
+      if (!skeleton_fusion::parseNumberFlag("fuse_bag", flag, value, &number)) return 2;
       (flag == "--sync-window" ? options.grouping.sync_window : options.grouping.max_wait) = number;
     } else {
       std::cerr << "fuse_bag: unknown option " << flag << "\n";

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "number_flag.h"
 #include "skeleton_fusion/core/fusion_engine.h"
 #include "skeleton_fusion/eval/accuracy_metrics.h"
 #include "skeleton_fusion/ros/fusion_params_io.h"
@@ -56,12 +57,8 @@ bool parseOptions(int argc, char** argv, Options* options) {
       continue;
     }
     if (flag == "--params") continue;  // read before the other flags (main)
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0') {
-      std::cerr << "fusion_demo: " << flag << " needs a number, not '" << text << "'\n";
-      return false;
-    }
+    double value = 0.0;
+    if (!skeleton_fusion::parseNumberFlag("fusion_demo", flag, text, &value)) return false;
     if (flag == "--duration" && value >= 0.0) {
       options->duration = value;
     } else if (flag == "--seed" && value >= 0.0) {

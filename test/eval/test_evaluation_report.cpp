@@ -9,35 +9,16 @@
 #include <vector>
 
 #include "skeleton_fusion/eval/evaluation_report.h"
+#include "test_skeletons.h"
 
 using namespace skeleton_fusion;
 using core::Skeleton;
 using eval::AccuracyAccumulator;
 using eval::ReportRow;
 
-namespace {
-// A T-pose, z up, the person's left towards +x (head 1.7 m, hands +-0.7 m, hips +-0.1 m).
-Skeleton tPose() {
-  Skeleton skeleton;
-  const auto set = [&skeleton](int joint, double x, double z) {
-    skeleton.positions[joint] = Eigen::Vector3d(x, 0.0, z);
-    skeleton.confidences[joint] = 1.0;
-  };
-  set(core::kHead, 0.0, 1.70);
-  set(core::kNeck, 0.0, 1.50);
-  set(core::kTorso, 0.0, 1.20);
-  for (int side : {+1, -1}) {
-    const bool left = side > 0;
-    set(left ? core::kLeftShoulder : core::kRightShoulder, side * 0.20, 1.45);
-    set(left ? core::kLeftElbow : core::kRightElbow, side * 0.45, 1.45);
-    set(left ? core::kLeftHand : core::kRightHand, side * 0.70, 1.45);
-    set(left ? core::kLeftHip : core::kRightHip, side * 0.10, 0.95);
-    set(left ? core::kLeftKnee : core::kRightKnee, side * 0.10, 0.50);
-    set(left ? core::kLeftFoot : core::kRightFoot, side * 0.10, 0.05);
-  }
-  return skeleton;
-}
+using eval::test::tPose;
 
+namespace {
 // "fusion": a still estimate 75 mm off on every joint, 10 frames. "lost": nothing but one
 // missing frame, so every error figure is NaN.
 std::vector<ReportRow> twoRows(const std::string& first_name = "fusion") {
