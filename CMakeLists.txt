@@ -59,8 +59,11 @@ add_library(skeleton_fusion_core
   src/core/dynamic_model.cpp
   src/core/joint_kalman_filter.cpp
   src/core/skeleton_kalman_filter.cpp
-  src/core/viterbi_smoother.cpp
   src/core/hypotheses.cpp
+  src/core/fusion_method.cpp
+  src/core/input_cleaner.cpp
+  src/core/labelling_cues.cpp
+  src/core/hypothesis_scorer.cpp
   src/core/fusion_engine.cpp
   src/core/fusion_param_keys.cpp
   src/core/person_fusion.cpp
@@ -216,6 +219,7 @@ if(CATKIN_ENABLE_TESTING)
       test_skeleton_model test_pinhole_camera test_binary_mask test_silhouette_renderer
       test_observation_model test_dynamic_model test_joint_kalman_filter
       test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
+      test_labelling_cues test_hypothesis_scorer
       test_frame_grouper test_person_fusion test_debug_overlay test_recent_samples
       test_joint_frames)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)

@@ -4,8 +4,9 @@
 # include/skeleton_fusion/core/fusion_engine.h). fusion.launch loads it (params:=FILE), fuse_bag
 # reads it (--params FILE). Units: metres, seconds.
 
-# kalman0 | kalman1 | viterbi_only | full (the paper) | full_mirror (full + mirrored sensor
-# skeletons, and a Kalman filter fed in its own left/right labelling). Default: full_mirror.
+# kalman0 | kalman1 | viterbi_only | full (the paper's hypotheses with the package's noise terms,
+# majority start and coasting limit) | full_mirror (full + mirrored sensor skeletons and the
+# labelling cues) | paper (exactly the paper's method, see fusion_method.h). Default: full_mirror.
 method: full
 
 # Viterbi window M (frames) and lag of the smoothed output (frames, 0 <= lag < window).
@@ -61,3 +62,10 @@ labelling_cost: 50.0
 # backward is mirrored; either steers the labelling as a back view does. Side-on views are not
 # judged. 0 turns it off. Default 0.04 m.
 knee_flexion: 0.04  # m
+# full_mirror only. A view within side_on_angle of square to the torso is side-on (its knees are
+# not judged). A Kalman filter is mirrored once the references' votes against its labelling (one
+# per reference and frame, less one for each in favour, kept at relabel_decay per frame) exceed
+# relabel_votes: about four frames of one back view. Defaults 60 degrees, 3, 0.8.
+side_on_angle: 60.0  # degrees
+relabel_votes: 3.0
+relabel_decay: 0.8

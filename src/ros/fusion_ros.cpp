@@ -374,9 +374,9 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("stale frames dropped", engine.dropped_stale);
   status.add("re-initialisations (gap > max_gap)", engine.reinitialisations);
   status.add("person lost (no sensor skeleton for > max_coast)", engine.coasting_stops);
-  status.add("NaN or infinite joints ignored", engine.invalid_joints);
-  status.add("masks refused (size vs camera_info)", engine.rejected_masks);
-  status.add("skeletons behind their camera", engine.rejected_skeletons);
+  status.add("NaN or infinite joints ignored", engine.input.invalid_joints);
+  status.add("masks refused (size vs camera_info)", engine.input.rejected_masks);
+  status.add("skeletons behind their camera", engine.input.rejected_skeletons);
   status.add("Kalman measurements accepted", engine.gate.accepted);
   status.add("Kalman measurements rejected by the gate", engine.gate.rejected);
   for (int kind = 0; kind < core::kHypothesisKindCount; ++kind) {

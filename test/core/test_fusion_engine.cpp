@@ -88,9 +88,9 @@ TEST(FusionEngine, KalmanZeroIsTheOrderZeroFilterOfAllSensors) {
 // number of swapped outputs.
 int swappedOutputs(FusionMethod method) {
   // A swapped *front* view, which NiTE does not give (it mirrors back views), so the back-view
-  // cue (FusionParams::back_view_angle) is off here; BackViewsCorrectASwappedStart tests it.
+  // cue (LabellingCueParams::back_view_angle) is off here; BackViewsCorrectASwappedStart tests it.
   FusionParams params = paramsFor(method);
-  params.back_view_angle = 180.0;
+  params.labelling.back_view_angle = 180.0;
   FusionEngine engine(params);
   int swapped_outputs = 0;
   for (int f = 0; f < 60; ++f) {
@@ -151,8 +151,8 @@ TEST(FusionEngine, BadJointsAndConfidencesAreRepairedAndCounted) {
   inputs[0].skeleton.confidences[kNeck] = -0.2;
   const FusionOutput output = engine.process(0.0, inputs);
   ASSERT_TRUE(output.valid);
-  EXPECT_EQ(engine.stats().invalid_joints, 2);
-  EXPECT_EQ(engine.stats().clamped_confidences, 2);
+  EXPECT_EQ(engine.stats().input.invalid_joints, 2);
+  EXPECT_EQ(engine.stats().input.clamped_confidences, 2);
   EXPECT_EQ(output.warnings.size(), 4u);
   bool names_the_joint = false;
   for (const std::string& warning : output.warnings) {
@@ -173,7 +173,7 @@ TEST(FusionEngine, MismatchedOrEmptyMasksLoseOnlyTheMask) {
   inputs[1].mask = BinaryMask(160, 120);  // empty: no information, no division by zero
   const FusionOutput output = engine.process(0.0, inputs);
   EXPECT_TRUE(output.valid);
-  EXPECT_EQ(engine.stats().rejected_masks, 1);
+  EXPECT_EQ(engine.stats().input.rejected_masks, 1);
   ASSERT_EQ(output.warnings.size(), 1u);
   EXPECT_NE(output.warnings[0].find("80x60"), std::string::npos) << output.warnings[0];
   // A camera with zeros: its mask is ignored, the skeleton still counts.
@@ -181,7 +181,7 @@ TEST(FusionEngine, MismatchedOrEmptyMasksLoseOnlyTheMask) {
   inputs[1].camera = PinholeCamera(CameraIntrinsics(), Eigen::Isometry3d::Identity());
   const FusionOutput second = engine.process(1.0 / 30.0, inputs);
   EXPECT_TRUE(second.valid);
-  EXPECT_EQ(engine.stats().rejected_masks, 2);
+  EXPECT_EQ(engine.stats().input.rejected_masks, 2);
 }
 
 TEST(FusionEngine, SkeletonBehindItsCameraIsIgnored) {
@@ -192,7 +192,7 @@ TEST(FusionEngine, SkeletonBehindItsCameraIsIgnored) {
   inputs[1].skeleton = shifted(inputs[1].skeleton, 2.5 * camera_position);
   const FusionOutput output = engine.process(0.0, inputs);
   ASSERT_TRUE(output.valid);
-  EXPECT_EQ(engine.stats().rejected_skeletons, 1);
+  EXPECT_EQ(engine.stats().input.rejected_skeletons, 1);
   EXPECT_EQ(output.winner_sensor, 0);
 }
 
@@ -271,7 +271,7 @@ TEST(FusionEngine, StopsCoastingWhenNoSensorHasSeenThePersonForMaxCoast) {
 // from its sensor, which a mirrored one never does).
 int swappedOutputsAfterASwappedStart(double back_view_angle, int* back_views_seen) {
   FusionParams params = paramsFor(FusionMethod::kFullMirror);
-  params.back_view_angle = back_view_angle;
+  params.labelling.back_view_angle = back_view_angle;
   FusionEngine engine(params);
   const std::vector<PinholeCamera> cameras = ringOfCameras(3, 3.0, 160, 120);
   const SilhouetteRenderer renderer;

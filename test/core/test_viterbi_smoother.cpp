@@ -2,11 +2,14 @@
 
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "skeleton_fusion/core/viterbi_smoother.h"
 
-using skeleton_fusion::core::ViterbiSmoother;
+using skeleton_fusion::core::ViterbiMode;
+using Smoother = skeleton_fusion::core::ViterbiSmoother<int>;
 
 namespace {
 
@@ -88,10 +91,32 @@ std::vector<int> bruteForce(const Trellis& trellis, int last) {
   return best;
 }
 
-void feed(ViterbiSmoother* smoother, const Trellis& trellis, int t) {
-  smoother->addFrame(trellis.observation[t], [&](int from, int to) {
+// States are their own indices; the stamp is the frame number.
+void feed(Smoother* smoother, const Trellis& trellis, int t) {
+  std::vector<int> states(trellis.observation[t].size());
+  for (size_t l = 0; l < states.size(); ++l) states[l] = static_cast<int>(l);
+  smoother->addFrame(t, &states, trellis.observation[t], [&](int from, int to, double dt) {
+    EXPECT_DOUBLE_EQ(dt, 1.0);
     return trellis.transition[t][from][to];
   });
+}
+
+// The trellis of frames first..last alone (the sliding window's view of it).
+Trellis window(const Trellis& trellis, int first, int last) {
+  Trellis part;
+  for (int t = first; t <= last; ++t) {
+    part.observation.push_back(trellis.observation[t]);
+    part.transition.push_back(t == first ? std::vector<std::vector<double>>() : trellis.transition[t]);
+  }
+  return part;
+}
+
+// Adds a frame of `costs.size()` states numbered from 0.
+void addCosts(Smoother* smoother, double stamp, const std::vector<double>& costs,
+              const Smoother::TransitionCost& transition) {
+  std::vector<int> states(costs.size());
+  for (size_t l = 0; l < states.size(); ++l) states[l] = static_cast<int>(l);
+  smoother->addFrame(stamp, &states, costs, transition);
 }
 
 }  // namespace
@@ -115,7 +140,7 @@ TEST(ViterbiSmoother, IncrementalSearchFollowsTheBestPathAtEveryLag) {
     const int frames = 9;
     const Trellis trellis = randomTrellis(&random, frames, 4);
     for (int window : {1, 3, 10}) {
-      ViterbiSmoother smoother(window);
+      Smoother smoother(window);
       for (int t = 0; t < frames; ++t) {
         feed(&smoother, trellis, t);
         const std::vector<int> best = bruteForce(trellis, t);
@@ -133,31 +158,86 @@ TEST(ViterbiSmoother, IncrementalSearchFollowsTheBestPathAtEveryLag) {
   }
 }
 
+TEST(ViterbiSmoother, SlidingWindowFindsTheBestPathOverExactlyTheLastMFrames) {
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937 random(seed);
+    const int frames = 9;
+    const Trellis trellis = randomTrellis(&random, frames, 4);
+    for (int window_frames : {1, 3, 5}) {
+      Smoother smoother(window_frames, ViterbiMode::kSlidingWindow);
+      for (int t = 0; t < frames; ++t) {
+        feed(&smoother, trellis, t);
+        const int first = std::max(0, t - window_frames + 1);
+        const std::vector<int> best = bruteForce(window(trellis, first, t), t - first);
+        ASSERT_EQ(smoother.bestPath(), best)
+            << "seed " << seed << " window " << window_frames << " t " << t;
+        for (int lag = 0; lag < smoother.storedFrames(); ++lag) {
+          ASSERT_EQ(smoother.bestAtLag(lag), best[best.size() - 1 - lag]);
+        }
+      }
+    }
+  }
+}
+
+TEST(ViterbiSmoother, TheSlidingWindowForgetsWhatTheIncrementalSearchRemembers) {
+  // Frame 0 strongly prefers state 0; staying costs nothing, switching 3. Incrementally the
+  // path keeps state 0 however long; a 2-frame window sees only the later frames' slight
+  // preference for state 1.
+  const auto stay = [](int from, int to, double) { return from == to ? 0.0 : 3.0; };
+  Smoother incremental(2, ViterbiMode::kIncremental);
+  Smoother sliding(2, ViterbiMode::kSlidingWindow);
+  for (Smoother* smoother : {&incremental, &sliding}) {
+    addCosts(smoother, 0.0, {0.0, 5.0}, nullptr);
+    for (int t = 1; t <= 3; ++t) addCosts(smoother, t, {0.4, 0.0}, stay);
+  }
+  EXPECT_EQ(incremental.bestCurrent(), 0);  // 1.2 against 3 or more
+  EXPECT_EQ(sliding.bestCurrent(), 1);      // 0 against 0.8
+}
+
+TEST(ViterbiSmoother, KeepsEachFrameStatesAndStamp) {
+  skeleton_fusion::core::ViterbiSmoother<std::string> smoother(3);
+  const auto free = [](const std::string&, const std::string&, double) { return 0.0; };
+  for (int t = 0; t < 5; ++t) {
+    std::vector<std::string> states = {"a" + std::to_string(t), "b" + std::to_string(t)};
+    smoother.addFrame(0.1 * t, &states, {1.0, 0.0}, free);
+  }
+  ASSERT_EQ(smoother.storedFrames(), 3);
+  EXPECT_EQ(smoother.statesAtLag(0)[0], "a4");
+  EXPECT_EQ(*smoother.bestStateAtLag(2), "b2");
+  EXPECT_DOUBLE_EQ(smoother.stampAtLag(1), 0.3);
+  EXPECT_EQ(smoother.bestStateAtLag(3), nullptr);
+  EXPECT_THROW(smoother.statesAtLag(3), std::out_of_range);
+}
+
 TEST(ViterbiSmoother, InfiniteCostsAreAvoidedAndAllInfiniteRestarts) {
   const double inf = std::numeric_limits<double>::infinity();
-  ViterbiSmoother smoother(5);
-  smoother.addFrame({0.0, 1.0}, nullptr);
+  Smoother smoother(5);
+  addCosts(&smoother, 0.0, {0.0, 1.0}, nullptr);
   // Hypothesis 0 of the new frame is impossible: the best path ends at 1.
-  smoother.addFrame({inf, 5.0}, [](int, int) { return 0.0; });
+  addCosts(&smoother, 1.0, {inf, 5.0}, [](int, int, double) { return 0.0; });
   EXPECT_EQ(smoother.bestCurrent(), 1);
   EXPECT_EQ(smoother.bestAtLag(1), 0);
   // Every transition impossible: the trellis restarts from this frame's observations.
-  smoother.addFrame({3.0, 2.0, 4.0}, [&](int, int) { return inf; });
+  addCosts(&smoother, 2.0, {3.0, 2.0, 4.0}, [&](int, int, double) { return inf; });
   EXPECT_EQ(smoother.bestCurrent(), 1);
   EXPECT_EQ(smoother.bestAtLag(1), -1);
   EXPECT_DOUBLE_EQ(smoother.cumulativeCosts()[0], 1.0);
-  EXPECT_THROW(smoother.addFrame({}, nullptr), std::invalid_argument);
-  EXPECT_THROW(ViterbiSmoother(0), std::invalid_argument);
+  EXPECT_THROW(addCosts(&smoother, 3.0, {}, nullptr), std::invalid_argument);
+  std::vector<int> two = {0, 1};
+  EXPECT_THROW(smoother.addFrame(3.0, &two, {1.0}, nullptr), std::invalid_argument);
+  EXPECT_THROW(Smoother(0), std::invalid_argument);
 }
 
-TEST(ViterbiSmoother, TransitionsAreEvaluatedOncePerPairWhateverTheWindow) {
-  for (int window : {2, 10, 50}) {
-    ViterbiSmoother smoother(window);
-    long calls = 0;
-    smoother.addFrame({1.0, 2.0, 3.0}, nullptr);
-    for (int t = 0; t < 100; ++t) {
-      smoother.addFrame({1.0, 2.0, 3.0}, [&](int, int) { ++calls; return 1.0; });
+TEST(ViterbiSmoother, TransitionsAreEvaluatedOncePerPairWhateverTheWindowAndMode) {
+  for (ViterbiMode mode : {ViterbiMode::kIncremental, ViterbiMode::kSlidingWindow}) {
+    for (int window_frames : {2, 10, 50}) {
+      Smoother smoother(window_frames, mode);
+      long calls = 0;
+      addCosts(&smoother, 0.0, {1.0, 2.0, 3.0}, nullptr);
+      for (int t = 1; t <= 100; ++t) {
+        addCosts(&smoother, t, {1.0, 2.0, 3.0}, [&](int, int, double) { ++calls; return 1.0; });
+      }
+      EXPECT_EQ(calls, 100 * 9) << "window " << window_frames;
     }
-    EXPECT_EQ(calls, 100 * 9) << "window " << window;
   }
 }

@@ -1,32 +1,30 @@
 // The fusion of one person, frame by frame (the paper's whole method, plus its baselines):
-// sensor skeletons (in the world frame) and user masks in, fused skeleton out.
+// sensor skeletons (in the world frame) and user masks in, fused skeleton out. A pipeline of
+// stages, each with one job, chosen once by the method's specification (fusion_method.h):
+//   the frame clock (stale, looped and gapped stamps) -> input cleaning (input_cleaner.h)
+//   -> the labelling cues (labelling_cues.h) -> the per-joint Kalman filter
+//   -> hypotheses (hypotheses.h) -> scoring (hypothesis_scorer.h) -> the Viterbi smoother,
+//   which keeps each frame's hypotheses (viterbi_smoother.h) -> the output.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "skeleton_fusion/core/binary_mask.h"
 #include "skeleton_fusion/core/dynamic_model.h"
+#include "skeleton_fusion/core/fusion_method.h"
 #include "skeleton_fusion/core/hypotheses.h"
+#include "skeleton_fusion/core/hypothesis_scorer.h"
+#include "skeleton_fusion/core/input_cleaner.h"
 #include "skeleton_fusion/core/joint_kalman_filter.h"
+#include "skeleton_fusion/core/labelling_cues.h"
 #include "skeleton_fusion/core/observation_model.h"
-#include "skeleton_fusion/core/pinhole_camera.h"
 #include "skeleton_fusion/core/sensor_input.h"
 #include "skeleton_fusion/core/skeleton_kalman_filter.h"
 #include "skeleton_fusion/core/skeleton_model.h"
 #include "skeleton_fusion/core/viterbi_smoother.h"
 
 namespace skeleton_fusion::core {
-
-// kalman0: order-0 Kalman "averager" of all sensors (baseline); kalman1: the order-1 filter
-// alone; viterbi_only: the trellis over the sensor skeletons; full: sensors + Kalman hypothesis
-// (the paper); full_mirror: full + the mirrored copy of every sensor skeleton.
-enum class FusionMethod { kKalman0, kKalman1, kViterbiOnly, kFull, kFullMirror };
-const std::vector<std::string>& fusionMethodNames();
-std::string fusionMethodName(FusionMethod method);
-// Throws std::invalid_argument naming the value and the accepted names.
-FusionMethod parseFusionMethod(const std::string& name);
 
 // Which filter output is the Kalman hypothesis of the trellis.
 enum class KalmanHypothesisSource { kUpdated, kPredicted };
@@ -49,18 +47,8 @@ struct FusionParams {
   // a dropped frame or two). Beyond it there is no estimate, and the filters start afresh from
   // the sensors that see the person next, rather than from a prediction that has drifted.
   double max_coast = 0.3;
-  // full_mirror only. NiTE assumes a user who faces it: a skeleton it mirrors faces its sensor,
-  // so a sensor skeleton that faces more than back_view_angle (degrees) away from its sensor is
-  // a back view NiTE kept in the true labelling. Such back views steer the labelling: each
-  // hypothesis labelled against one costs labelling_cost, and a Kalman filter they contradict
-  // frame after frame is mirrored. back_view_angle 180 turns this off.
-  double back_view_angle = 120.0;
-  double labelling_cost = 50.0;
-  // full_mirror only. Knees bend forward: a sensor skeleton whose knees are both bent by more
-  // than this (m, along its facing; see kneeFlexion()) is labelled as it is, one whose knees
-  // are both bent backward as much is mirrored; either steers the labelling as a back view
-  // does. Views seen side-on are not judged. 0 turns it off.
-  double knee_flexion = 0.04;
+  // full_mirror only: back views and bent knees steer the labelling (labelling_cues.h).
+  LabellingCueParams labelling;
 
   // Empty when usable, else what is wrong, naming the value.
   std::string validationError() const;
@@ -83,13 +71,8 @@ struct FusionStats {
   long resets = 0;                 // stamp jumped back by more than max_jump_back
   long reinitialisations = 0;      // gap longer than max_gap
   long coasting_stops = 0;         // no sensor skeleton for longer than max_coast
-  long back_views = 0;             // sensor skeletons facing away from their sensor (full_mirror)
-  long bent_knee_views = 0;        // sensor skeletons labelled by their knees (full_mirror)
-  long relabellings = 0;           // Kalman filter mirrored on the back views' evidence
-  long invalid_joints = 0;         // NaN or infinite joints ignored
-  long clamped_confidences = 0;    // confidences outside 0..1
-  long rejected_masks = 0;         // masks whose size does not match the camera, or bad cameras
-  long rejected_skeletons = 0;     // skeletons behind their own camera
+  InputCounts input;               // what input cleaning refused or repaired
+  LabellingCueCounts labelling;    // full_mirror's labelling cues
   GateCounts gate;                 // Kalman measurement gate
   std::array<long, kHypothesisKindCount> wins{};  // winning hypothesis kind per frame
 };
@@ -109,55 +92,41 @@ class FusionEngine {
   const FusionStats& stats() const { return stats_; }
 
  private:
-  struct TrellisFrame {
-    double stamp = 0.0;
-    std::vector<Hypothesis> hypotheses;
-  };
-
-  // One sensor's input after the checks of sanitise().
-  struct SensorState {
-    bool has_skeleton = false;
-    Skeleton skeleton;  // NaN joints zeroed and invalid, confidences in 0..1, then completed
-    bool mask_usable = false;
-    JointNoise noise{};  // expected noise of each joint (sensorJointNoise)
-  };
-
+  // The frame clock: false when the frame is dropped; resets or re-initialises the state when
+  // the stamps say so. dt is the step since the last frame (0 after a restart).
+  bool admitStamp(double stamp, double* dt, FusionOutput* output);
   void reinitialise();
-  void sanitise(const std::vector<SensorInput>& inputs, std::vector<std::string>* warnings);
-  void prepareViews(const std::vector<SensorInput>& inputs);
-  FusionOutput fuseWithTrellis(double stamp, const std::vector<SensorInput>& inputs,
-                               FusionOutput output);
+  // Joints a sensor did not give are filled from the previous estimate, else from the mean
+  // of the others.
+  Skeleton fallbackSkeleton() const;
+  void stepFilter(double dt, const std::vector<SensorInput>& inputs);
+  void fuseWithTrellis(double stamp, const std::vector<SensorInput>& inputs, FusionOutput* output);
 
   FusionParams params_;
-  ObservationModel observation_model_;
-  DynamicModel dynamic_model_;
-  SkeletonKalmanFilter kalman0_;
-  SkeletonKalmanFilter kalman1_;
-  ViterbiSmoother smoother_;
-  std::vector<TrellisFrame> history_;  // ring of `window` frames, in step with smoother_
-  int history_newest_ = -1;
+  MethodSpec spec_;
+  InputCleaner cleaner_;
+  LabellingCues cues_;
+  SkeletonKalmanFilter filter_;  // of spec_.filter_order; unused when that is -1
+  HypothesisScorer scorer_;
+  ViterbiSmoother<Hypothesis> smoother_;
 
   bool has_last_stamp_ = false;
   double last_stamp_ = 0.0;
-  bool has_last_output_ = false;
-  std::vector<Skeleton> labelling_references_;  // this frame's skeletons of known labelling
-  double relabel_evidence_ = 0.0;   // back views against the filter's labelling, decaying
   bool has_last_skeleton_stamp_ = false;  // of the last frame in which a sensor gave a skeleton
   double last_skeleton_stamp_ = 0.0;
+  bool has_last_output_ = false;
   Skeleton last_output_;
   FusionStats stats_;
 
   // Per-frame scratch, kept to avoid reallocation.
-  std::vector<SensorState> sensors_;
-  std::vector<SensorView> views_;  // the first view_count_ are this frame's
-  int view_count_ = 0;
-  BinaryMask shrunk_mask_;
+  std::vector<CleanSensor> sensors_;
+  std::vector<JointNoise> sensor_noise_;  // expected noise of each sensor's joints
+  std::vector<const Skeleton*> skeleton_pointers_;
+  std::vector<Eigen::Vector3d> sensor_positions_;
   std::vector<SensorSkeleton> sensor_skeletons_;
-  std::vector<double> sensor_costs_;
   std::vector<Skeleton> measurements_;
   std::vector<double> observation_costs_;
   std::vector<Hypothesis> candidates_;
-  Silhouette silhouette_;
 };
 
 }  // namespace skeleton_fusion::core

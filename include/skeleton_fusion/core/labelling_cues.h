@@ -1,0 +1,66 @@
+// The labelling cues of full_mirror (beyond the paper): evidence of a sensor skeleton's true
+// left/right labelling that the masks cannot give (a mirrored skeleton covers the same pixels).
+//  * Back views: NiTE assumes a user who faces it, so a skeleton it mirrors faces its sensor; a
+//    sensor skeleton that faces more than back_view_angle away from its sensor is a back view
+//    NiTE kept in the true labelling.
+//  * Bent knees: knees bend forward, so a skeleton whose knees are both clearly bent forward is
+//    labelled as it is, one whose knees are both bent backward is mirrored. Views seen side-on
+//    are not judged (the depth of shoulders and hips decides the facing there, and NiTE's
+//    noise can turn it round).
+// Such skeletons are this frame's references: a hypothesis labelled against one pays
+// labelling_cost, and a labelling (the Kalman filter's) they keep contradicting is mirrored
+// once their votes, decayed frame by frame, exceed relabel_votes.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "skeleton_fusion/core/skeleton_model.h"
+
+namespace skeleton_fusion::core {
+
+struct LabellingCueParams {
+  double back_view_angle = 120.0;  // degrees, 90..180; 180 turns the back-view cue off
+  double knee_flexion = 0.04;      // m along the facing; 0 turns the knee cue off
+  double side_on_angle = 60.0;     // degrees: a view within this of square to the torso is side-on
+  double labelling_cost = 50.0;    // per hypothesis and reference it is labelled against
+  double relabel_votes = 3.0;      // votes against a labelling that mirror it (4 frames of one view)
+  double relabel_decay = 0.8;      // fraction of the votes kept from one frame to the next
+};
+
+struct LabellingCueCounts {
+  long back_views = 0;       // sensor skeletons facing away from their sensor
+  long bent_knee_views = 0;  // sensor skeletons labelled by their knees
+  long relabellings = 0;     // labellings mirrored on the references' evidence
+};
+
+class LabellingCues {
+ public:
+  explicit LabellingCues(const LabellingCueParams& params = LabellingCueParams());
+  void setParams(const LabellingCueParams& params) { params_ = params; }
+  const LabellingCueParams& params() const { return params_; }
+
+  // This frame's references from the sensors' skeletons (null for a sensor without one) and
+  // the sensors' positions in the same frame.
+  void findReferences(const std::vector<const Skeleton*>& skeletons,
+                      const std::vector<Eigen::Vector3d>& sensor_positions);
+  const std::vector<Skeleton>& references() const { return references_; }
+
+  // Adds this frame's votes on `labelling`; true when they say it is mirrored (the votes are
+  // then cleared and the relabelling counted).
+  bool contradicts(const Skeleton& labelling);
+  // labelling_cost times the number of references `hypothesis` is labelled against.
+  double cost(const Skeleton& hypothesis) const;
+
+  void reset() { votes_ = 0.0; }
+  const LabellingCueCounts& counts() const { return counts_; }
+
+ private:
+  LabellingCueParams params_;
+  std::vector<Skeleton> references_;
+  double votes_ = 0.0;
+  LabellingCueCounts counts_;
+};
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,59 @@
+#include "skeleton_fusion/core/labelling_cues.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skeleton_fusion::core {
+
+LabellingCues::LabellingCues(const LabellingCueParams& params) : params_(params) {}
+
+void LabellingCues::findReferences(const std::vector<const Skeleton*>& skeletons,
+                                   const std::vector<Eigen::Vector3d>& sensor_positions) {
+  references_.clear();
+  const double back_view_cosine = std::cos(params_.back_view_angle * M_PI / 180.0);
+  const double side_on_cosine = std::cos(params_.side_on_angle * M_PI / 180.0);
+  for (size_t k = 0; k < skeletons.size(); ++k) {
+    const Skeleton* skeleton = skeletons[k];
+    if (skeleton == nullptr || !skeleton->isValid(kTorso)) continue;
+    Eigen::Vector3d to_sensor = sensor_positions[k] - skeleton->positions[kTorso];
+    to_sensor.z() = 0.0;
+    const Eigen::Vector3d facing = facingDirection(*skeleton);
+    if (to_sensor.norm() <= 1e-6 || facing.norm() <= 0.5) continue;
+    const double facing_cosine = facing.dot(to_sensor.normalized());
+    if (params_.back_view_angle < 180.0 && facing_cosine < back_view_cosine) {
+      references_.push_back(*skeleton);
+      ++counts_.back_views;
+      continue;
+    }
+    const bool side_on = std::abs(facing_cosine) < side_on_cosine;
+    if (params_.knee_flexion > 0.0 && !side_on) {
+      const double flexion = kneeFlexion(*skeleton);
+      if (std::abs(flexion) > params_.knee_flexion) {
+        references_.push_back(flexion > 0.0 ? *skeleton : mirrored(*skeleton));
+        ++counts_.bent_knee_views;
+      }
+    }
+  }
+}
+
+bool LabellingCues::contradicts(const Skeleton& labelling) {
+  double vote = 0.0;
+  for (const Skeleton& reference : references_) {
+    vote += labelledLike(reference, labelling) ? -1.0 : 1.0;
+  }
+  votes_ = std::max(0.0, params_.relabel_decay * votes_ + vote);
+  if (votes_ <= params_.relabel_votes) return false;
+  votes_ = 0.0;
+  ++counts_.relabellings;
+  return true;
+}
+
+double LabellingCues::cost(const Skeleton& hypothesis) const {
+  double total = 0.0;
+  for (const Skeleton& reference : references_) {
+    if (!labelledLike(hypothesis, reference)) total += params_.labelling_cost;
+  }
+  return total;
+}
+
+}  // namespace skeleton_fusion::core

@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include "skeleton_fusion/core/hypothesis_scorer.h"
+#include "synthetic_scene.h"
+
+using namespace skeleton_fusion::core;
+
+namespace {
+
+Skeleton shifted(const Skeleton& skeleton, const Eigen::Vector3d& offset) {
+  Skeleton result = skeleton;
+  for (auto& position : result.positions) position += offset;
+  return result;
+}
+
+}  // namespace
+
+TEST(HypothesisScorer, ObservationCostIsEquationSixAndAMirroredCopyCostsItsOriginal) {
+  const std::vector<PinholeCamera> cameras = ringOfCameras(2, 3.0, 160, 120);
+  const Skeleton truth = walkingSkeleton(0.4);
+  const SilhouetteRenderer renderer;
+  std::vector<SensorInput> inputs(2);
+  std::vector<CleanSensor> sensors(2);
+  for (int k = 0; k < 2; ++k) {
+    inputs[k].camera = cameras[k];
+    inputs[k].mask = renderer.renderMask(truth, cameras[k]);
+    sensors[k].mask_usable = true;
+  }
+  const ObservationParams observation{0.1, 0.1};
+  HypothesisScorer scorer(observation, DynamicModel(), true, 160);
+  scorer.prepareViews(inputs, sensors);
+  ASSERT_EQ(scorer.viewCount(), 2);
+  const Skeleton off = shifted(truth, {0.0, 0.2, 0.0});
+  const std::vector<Hypothesis> hypotheses = {{HypothesisKind::kSensor, 0, truth, {}},
+                                              {HypothesisKind::kSensor, 1, off, {}},
+                                              {HypothesisKind::kMirroredSensor, 1, mirrored(off), {}}};
+  std::vector<double> costs;
+  scorer.observationCosts(hypotheses, nullptr, &costs);
+  // The truth renders exactly its masks: D = 0 in both sensors, cost 2 (0 - 0.1)^2 / 0.1^2.
+  EXPECT_NEAR(costs[0], 2.0, 1e-9);
+  double expected = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    Silhouette silhouette;
+    renderer.render(off, cameras[k], &silhouette);
+    const double d = normalisedXor(silhouette, RowPrefixCounts(inputs[k].mask));
+    expected += (d - 0.1) * (d - 0.1) / 0.01;
+  }
+  EXPECT_NEAR(costs[1], expected, 1e-9);
+  EXPECT_GT(costs[1], costs[0] + 1.0);
+  EXPECT_DOUBLE_EQ(costs[2], costs[1]);
+  // A sensor whose mask the cleaner refused is not scored against.
+  sensors[1].mask_usable = false;
+  scorer.prepareViews(inputs, sensors);
+  EXPECT_EQ(scorer.viewCount(), 1);
+}
+
+TEST(HypothesisScorer, WithoutNoiseTermsTheTransitionIsEquationSevenAsPrinted) {
+  JointSigmas speeds;
+  speeds.fill(0.5);  // m/s per axis
+  const DynamicModel dynamics(speeds, 2.0, 0.02);
+  const HypothesisScorer paper(ObservationParams(), dynamics, false, 160);
+  const HypothesisScorer with_noise(ObservationParams(), dynamics, true, 160);
+  const Skeleton before = walkingSkeleton(0.0);
+  Hypothesis a{HypothesisKind::kSensor, 0, before, {}};
+  Hypothesis b{HypothesisKind::kSensor, 1, shifted(before, {0.03, 0.0, 0.04}), {}};
+  b.noise.fill(0.05);
+  const double dt = 0.05;
+  // sigma_j = 2 * 0.5 m/s * 0.05 s = 0.05 m; |d|^2 = 0.0025 m^2 on each of 15 joints.
+  EXPECT_NEAR(paper.transitionCost(a, b, dt), 15.0 * 0.0025 / (0.05 * 0.05), 1e-9);
+  // With them: sigma_j^2 = 0.05^2 + 0.02^2 (a's floor) + 0.05^2 (b's noise).
+  EXPECT_NEAR(with_noise.transitionCost(a, b, dt),
+              15.0 * 0.0025 / (0.05 * 0.05 + 0.02 * 0.02 + 0.05 * 0.05), 1e-9);
+}

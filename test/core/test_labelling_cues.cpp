@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include "skeleton_fusion/core/labelling_cues.h"
+#include "synthetic_scene.h"
+
+using namespace skeleton_fusion::core;
+
+namespace {
+
+// A sensor `distance` m from the torso, `angle` degrees round from the skeleton's facing
+// (0: in front, 180: behind), at torso height.
+Eigen::Vector3d sensorAt(const Skeleton& skeleton, double angle, double distance = 3.0) {
+  const Eigen::Vector3d facing = facingDirection(skeleton);
+  const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(facing);
+  const double radians = angle * M_PI / 180.0;
+  return skeleton.positions[kTorso] +
+         distance * (std::cos(radians) * facing + std::sin(radians) * left);
+}
+
+// Both knees pushed `forward` m along the facing (negative: backward).
+Skeleton withKneesBent(const Skeleton& skeleton, double forward) {
+  Skeleton bent = skeleton;
+  const Eigen::Vector3d facing = facingDirection(skeleton);
+  bent.positions[kLeftKnee] += forward * facing;
+  bent.positions[kRightKnee] += forward * facing;
+  return bent;
+}
+
+LabellingCueParams backViewsOnly() {
+  LabellingCueParams params;
+  params.knee_flexion = 0.0;
+  return params;
+}
+
+}  // namespace
+
+TEST(LabellingCues, ABackViewIsAReferenceAndAFrontOrSideViewIsNot) {
+  const Skeleton person = walkingSkeleton(0.0);
+  LabellingCues cues(backViewsOnly());
+  // 150 degrees round is beyond the 120-degree back-view angle; 100 and 0 are not.
+  cues.findReferences({&person, &person, &person},
+                      {sensorAt(person, 150.0), sensorAt(person, 100.0), sensorAt(person, 0.0)});
+  ASSERT_EQ(cues.references().size(), 1u);
+  EXPECT_TRUE(labelledLike(cues.references()[0], person));
+  EXPECT_EQ(cues.counts().back_views, 1);
+  LabellingCueParams off = backViewsOnly();
+  off.back_view_angle = 180.0;
+  LabellingCues no_cue(off);
+  no_cue.findReferences({&person}, {sensorAt(person, 170.0)});
+  EXPECT_TRUE(no_cue.references().empty());
+}
+
+TEST(LabellingCues, KneesBentForwardKeepTheLabellingAndBackwardMirrorIt) {
+  const Skeleton person = walkingSkeleton(0.0);
+  const Skeleton bent = withKneesBent(person, 0.10);
+  ASSERT_GT(kneeFlexion(bent), 0.04);
+  // Mirrored, the skeleton faces the other way: its knees bend backward.
+  const Skeleton bent_backward = mirrored(bent);
+  ASSERT_LT(kneeFlexion(bent_backward), -0.04);
+  LabellingCues cues;  // knee_flexion 0.04 m, side-on within 60 degrees of square
+  cues.findReferences({&bent, &bent_backward, &bent},
+                      {sensorAt(bent, 20.0), sensorAt(bent_backward, -20.0), sensorAt(bent, 80.0)});
+  ASSERT_EQ(cues.references().size(), 2u);  // the third is seen side-on
+  EXPECT_TRUE(labelledLike(cues.references()[0], bent));
+  EXPECT_FALSE(labelledLike(cues.references()[1], bent_backward));
+  EXPECT_TRUE(labelledLike(cues.references()[1], bent));
+  EXPECT_EQ(cues.counts().bent_knee_views, 2);
+}
+
+TEST(LabellingCues, VotesDecayAndMirrorALabellingOnTheFifthFrameOfOneBackView) {
+  const Skeleton person = walkingSkeleton(0.0);
+  LabellingCues cues(backViewsOnly());
+  const Skeleton swapped = mirrored(person);
+  // One vote a frame, decayed by 0.8: 1, 1.8, 2.44, 2.952, 3.3616 > 3.
+  for (int frame = 1; frame <= 5; ++frame) {
+    cues.findReferences({&person}, {sensorAt(person, 180.0)});
+    EXPECT_EQ(cues.contradicts(swapped), frame == 5) << "frame " << frame;
+  }
+  EXPECT_EQ(cues.counts().relabellings, 1);
+  // Votes in favour cancel votes against: agreeing frames never mirror.
+  for (int frame = 0; frame < 20; ++frame) {
+    cues.findReferences({&person}, {sensorAt(person, 180.0)});
+    EXPECT_FALSE(cues.contradicts(person));
+  }
+}
+
+TEST(LabellingCues, AHypothesisPaysPerReferenceItIsLabelledAgainst) {
+  const Skeleton person = walkingSkeleton(0.0);
+  LabellingCueParams params = backViewsOnly();
+  params.labelling_cost = 7.0;
+  LabellingCues cues(params);
+  cues.findReferences({&person, &person}, {sensorAt(person, 160.0), sensorAt(person, -160.0)});
+  ASSERT_EQ(cues.references().size(), 2u);
+  EXPECT_DOUBLE_EQ(cues.cost(person), 0.0);
+  EXPECT_DOUBLE_EQ(cues.cost(mirrored(person)), 14.0);
+}
