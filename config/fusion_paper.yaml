@@ -36,6 +36,12 @@ kalman:
   measurement_noise: 0.2        # m (paper: 200 mm)
   velocity_decay: 0.8           # per reference step (paper: 0.8)
   gate: 2.0                     # Mahalanobis gate g: 1, 2 or 3 (paper: 2)
+# full_mirror only: each sensor's joint enters the filter with its own noise, measurement_noise
+# times (z / 2 m)^measurement_depth_exponent (z: the joint's depth in that sensor, clamped at
+# 0.5 m; Kinect-class depth error grows with z^2), times inferred_noise_scale for a joint NiTE
+# inferred (confidence below 0.75) rather than tracked. 0 and 1 give the paper's single R.
+measurement_depth_exponent: 2.0   # default 2
+inferred_noise_scale: 10.0        # default 10
 # Kalman hypothesis in the trellis: updated (the filter's estimate) or predicted.
 kalman_hypothesis: updated
 

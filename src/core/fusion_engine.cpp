@@ -204,11 +204,18 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
   // The filter takes the sensor skeletons as they are; the hypotheses are completed.
   const Skeleton fallback = fallbackSkeleton();
   measurements_.clear();
+  measurement_noise_.clear();
   sensor_noise_.resize(sensors_.size());
   for (size_t k = 0; k < sensors_.size(); ++k) {
     CleanSensor& sensor = sensors_[k];
     if (!sensor.has_skeleton) continue;
     measurements_.push_back(sensor.skeleton);
+    if (spec_.weighted_measurements) {
+      measurement_noise_.push_back(measurementNoise(sensor.skeleton, inputs[k].camera,
+                                                    params_.kalman.measurement_noise,
+                                                    params_.measurement_depth_exponent,
+                                                    params_.inferred_noise_scale));
+    }
     sensor_noise_[k] =
         sensorJointNoise(sensor.skeleton, inputs[k].camera, params_.sensor_jitter_at_2m);
     sensor.skeleton = completedSkeleton(sensor.skeleton, fallback);
@@ -257,10 +264,19 @@ void FusionEngine::stepFilter(double dt, const std::vector<SensorInput>& inputs)
       reference = cues_.references().front();
     }
     if (reference.validJointCount() > 0) {
-      for (Skeleton& measurement : measurements_) measurement = orientedLike(measurement, reference);
+      for (size_t m = 0; m < measurements_.size(); ++m) {
+        if (labelledLike(measurements_[m], reference)) continue;
+        measurements_[m] = mirrored(measurements_[m]);
+        if (spec_.weighted_measurements) {
+          JointNoise& noise = measurement_noise_[m];
+          for (int joint = 0; joint < kJointCount; ++joint) {
+            if (mirroredJoint(joint) > joint) std::swap(noise[joint], noise[mirroredJoint(joint)]);
+          }
+        }
+      }
     }
   }
-  filter_.step(dt, measurements_);
+  filter_.step(dt, measurements_, spec_.weighted_measurements ? &measurement_noise_ : nullptr);
   stats_.gate = filter_.gateCounts();
 }
 

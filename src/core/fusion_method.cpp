@@ -49,6 +49,7 @@ MethodSpec methodSpec(FusionMethod method) {
     case FusionMethod::kFullMirror:
       spec.mirrored_hypotheses = true;
       spec.labelling_cues = true;
+      spec.weighted_measurements = true;
       break;
     case FusionMethod::kPaper:
       spec.hypothesis_noise = false;

@@ -8,8 +8,8 @@
 namespace skeleton_fusion::core {
 
 namespace {
-Eigen::Matrix3d measurementCovariance(const KalmanParams& params) {
-  return params.measurement_noise * params.measurement_noise * Eigen::Matrix3d::Identity();
+Eigen::Matrix3d measurementCovariance(double measurement_noise) {
+  return measurement_noise * measurement_noise * Eigen::Matrix3d::Identity();
 }
 }  // namespace
 
@@ -45,7 +45,7 @@ void JointKalmanFilter::initialize(const Eigen::Vector3d& position) {
   state_.setZero();
   state_.head<3>() = position;
   covariance_.setZero();
-  covariance_.topLeftCorner<3, 3>() = measurementCovariance(params_);
+  covariance_.topLeftCorner<3, 3>() = measurementCovariance(params_.measurement_noise);
   if (order_ == 1) {
     covariance_.bottomRightCorner<3, 3>() = params_.velocity_process_noise *
                                             params_.velocity_process_noise *
@@ -60,16 +60,17 @@ void JointKalmanFilter::predict(double dt) {
   covariance_ = model.A * covariance_ * model.A.transpose() + model.Q;
 }
 
-double JointKalmanFilter::mahalanobisSquared(const Eigen::Vector3d& measurement) const {
+double JointKalmanFilter::mahalanobisSquared(const Eigen::Vector3d& measurement,
+                                             double measurement_noise) const {
   const Eigen::Vector3d residual = measurement - state_.head<3>();
   const Eigen::Matrix3d innovation_covariance =
-      covariance_.topLeftCorner<3, 3>() + measurementCovariance(params_);
+      covariance_.topLeftCorner<3, 3>() + measurementCovariance(measurement_noise);
   return residual.dot(innovation_covariance.ldlt().solve(residual));
 }
 
-bool JointKalmanFilter::update(const Eigen::Vector3d& measurement) {
-  if (mahalanobisSquared(measurement) > params_.gate * params_.gate) return false;
-  const Eigen::Matrix3d R = measurementCovariance(params_);
+bool JointKalmanFilter::update(const Eigen::Vector3d& measurement, double measurement_noise) {
+  if (mahalanobisSquared(measurement, measurement_noise) > params_.gate * params_.gate) return false;
+  const Eigen::Matrix3d R = measurementCovariance(measurement_noise);
   const Eigen::Vector3d residual = measurement - state_.head<3>();
   const Eigen::Matrix3d S = covariance_.topLeftCorner<3, 3>() + R;
   // K = P H^T S^-1, with H = [I3 0]: P H^T is the left 6x3 block of P.

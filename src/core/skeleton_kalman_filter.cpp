@@ -1,6 +1,7 @@
 #include "skeleton_fusion/core/skeleton_kalman_filter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace skeleton_fusion::core {
@@ -18,6 +19,17 @@ Eigen::Vector3d perAxisMedian(std::vector<Eigen::Vector3d> points) {
   return median;
 }
 }  // namespace
+
+JointNoise measurementNoise(const Skeleton& skeleton, const PinholeCamera& camera, double base_noise,
+                            double depth_exponent, double inferred_scale) {
+  JointNoise noise;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    const double depth = std::max(0.5, camera.toCamera(skeleton.positions[joint]).z());
+    noise[joint] = base_noise * std::pow(depth / 2.0, depth_exponent) *
+                   (skeleton.confidences[joint] < kTrackedConfidence ? inferred_scale : 1.0);
+  }
+  return noise;
+}
 
 SkeletonKalmanFilter::SkeletonKalmanFilter(int order, const KalmanParams& params)
     : filters_{} {
@@ -55,7 +67,8 @@ Skeleton SkeletonKalmanFilter::predictAhead(double dt) const {
   return ahead;
 }
 
-void SkeletonKalmanFilter::step(double dt, const std::vector<Skeleton>& measurements) {
+void SkeletonKalmanFilter::step(double dt, const std::vector<Skeleton>& measurements,
+                                const std::vector<JointNoise>* noise) {
   std::vector<std::pair<double, int>> order;  // (innovation distance, measurement index)
   for (int joint = 0; joint < kJointCount; ++joint) {
     JointKalmanFilter& filter = filters_[joint];
@@ -89,14 +102,18 @@ void SkeletonKalmanFilter::step(double dt, const std::vector<Skeleton>& measurem
     prediction_.positions[joint] = filter.position();
     prediction_.confidences[joint] = estimate_.confidences[joint];
 
+    auto noiseOf = [&](int m) {
+      return noise != nullptr ? (*noise)[m][joint] : filter.params().measurement_noise;
+    };
     for (auto& entry : order) {
-      entry.first = filter.mahalanobisSquared(measurements[entry.second].positions[joint]);
+      entry.first =
+          filter.mahalanobisSquared(measurements[entry.second].positions[joint], noiseOf(entry.second));
     }
     std::sort(order.begin(), order.end());
     double best_confidence = 0.0;
     for (const auto& entry : order) {
       const Skeleton& measurement = measurements[entry.second];
-      if (filter.update(measurement.positions[joint])) {
+      if (filter.update(measurement.positions[joint], noiseOf(entry.second))) {
         ++accepted_last_step_[joint];
         ++gate_counts_.accepted;
         best_confidence = std::max(best_confidence, measurement.confidences[joint]);

@@ -272,6 +272,10 @@ TEST(FusionEngine, StopsCoastingWhenNoSensorHasSeenThePersonForMaxCoast) {
 int swappedOutputsAfterASwappedStart(double back_view_angle, int* back_views_seen) {
   FusionParams params = paramsFor(FusionMethod::kFullMirror);
   params.labelling.back_view_angle = back_view_angle;
+  // One R for every measurement, so that the three sensors weigh alike and the swapped
+  // majority holds the filter: this test is about the cue alone.
+  params.measurement_depth_exponent = 0.0;
+  params.inferred_noise_scale = 1.0;
   FusionEngine engine(params);
   const std::vector<PinholeCamera> cameras = ringOfCameras(3, 3.0, 160, 120);
   const SilhouetteRenderer renderer;

@@ -73,3 +73,23 @@ TEST(JointKalmanFilter, OrderZeroIsAConstantPositionAverager) {
   EXPECT_DOUBLE_EQ(filter.velocity().x(), 0.0);
   EXPECT_THROW(JointKalmanFilter(2), std::invalid_argument);
 }
+
+TEST(JointKalmanFilter, AMeasurementsOwnNoiseActsAsItsR) {
+  KalmanParams params;
+  params.measurement_noise = 0.2;
+  JointKalmanFilter with_argument(1, params), with_params(1, params);
+  with_argument.initialize(Eigen::Vector3d(1.0, 2.0, 0.5));
+  with_params.initialize(Eigen::Vector3d(1.0, 2.0, 0.5));
+  with_argument.predict(0.05);
+  with_params.predict(0.05);
+  KalmanParams own = params;
+  own.measurement_noise = 0.05;
+  with_params.setParams(own);
+  const Eigen::Vector3d measurement(1.05, 1.98, 0.52);
+  EXPECT_DOUBLE_EQ(with_argument.mahalanobisSquared(measurement, 0.05),
+                   with_params.mahalanobisSquared(measurement));
+  ASSERT_TRUE(with_argument.update(measurement, 0.05));
+  ASSERT_TRUE(with_params.update(measurement));
+  EXPECT_TRUE(with_argument.state().isApprox(with_params.state(), 1e-12));
+  EXPECT_TRUE(with_argument.covariance().isApprox(with_params.covariance(), 1e-12));
+}

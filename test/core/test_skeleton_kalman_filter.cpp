@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "skeleton_fusion/core/skeleton_kalman_filter.h"
+#include "synthetic_scene.h"
 
 using namespace skeleton_fusion::core;
 
@@ -72,4 +73,38 @@ TEST(SkeletonKalmanFilter, WithoutMeasurementsTheEstimateIsThePrediction) {
   }
   EXPECT_EQ(lost.acceptedLastStep()[kHead], 1);
   EXPECT_GT(steps, 1);
+}
+
+TEST(SkeletonKalmanFilter, MeasurementNoiseGrowsWithDepthSquaredAndForInferredJoints) {
+  // A camera 4 m out on the +x axis, looking at the centre: joints 2 to 5 m deep.
+  const PinholeCamera camera = ringOfCameras(1, 4.0, 160, 120)[0];
+  Skeleton skeleton = walkingSkeleton(0.0);
+  skeleton.confidences[kLeftHand] = 0.5;
+  const JointNoise noise = measurementNoise(skeleton, camera, 0.07, 2.0, 10.0);
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    const double depth = camera.toCamera(skeleton.positions[joint]).z();
+    const double expected = 0.07 * (depth / 2.0) * (depth / 2.0) * (joint == kLeftHand ? 10.0 : 1.0);
+    EXPECT_NEAR(noise[joint], expected, 1e-12) << jointName(joint);
+  }
+  const JointNoise flat = measurementNoise(skeleton, camera, 0.07, 0.0, 1.0);
+  EXPECT_DOUBLE_EQ(flat[kLeftHand], 0.07);
+}
+
+TEST(SkeletonKalmanFilter, AMeasurementTenTimesNoisierPullsAHundredTimesLess) {
+  SkeletonKalmanFilter filter(1);
+  Skeleton start = walkingSkeleton(0.0);
+  filter.step(0.0, {start});
+  Skeleton near = start, far = start;
+  for (auto& position : far.positions) position += Eigen::Vector3d(0.0, 0.0, 0.1);
+  JointNoise tracked, inferred;
+  tracked.fill(0.07);
+  inferred.fill(0.7);
+  SkeletonKalmanFilter weighted = filter, unweighted = filter;
+  const std::vector<JointNoise> noises = {tracked, inferred};
+  weighted.step(0.05, {near, far}, &noises);
+  unweighted.step(0.05, {near, far});
+  const double weighted_pull = (weighted.estimate().positions[kHead] - start.positions[kHead]).z();
+  const double unweighted_pull = (unweighted.estimate().positions[kHead] - start.positions[kHead]).z();
+  EXPECT_GT(unweighted_pull, 0.03);  // two measurements alike: about half way
+  EXPECT_LT(weighted_pull, 0.002);   // gains in the ratio of the variances, 1/100
 }

@@ -47,6 +47,12 @@ struct FusionParams {
   // a dropped frame or two). Beyond it there is no estimate, and the filters start afresh from
   // the sensors that see the person next, rather than from a prediction that has drifted.
   double max_coast = 0.3;
+  // full_mirror only: each sensor's joint enters the Kalman filter with its own noise
+  // (measurementNoise in skeleton_kalman_filter.h), R's std times (z / 2 m)^measurement_depth_exponent (z its depth in that sensor; Kinect-class depth
+  // error grows with z^2), times inferred_noise_scale when NiTE inferred the joint (confidence
+  // below kTrackedConfidence) rather than tracked it. 0 and 1 give the paper's one R.
+  double measurement_depth_exponent = 2.0;
+  double inferred_noise_scale = 10.0;
   // full_mirror only: back views and bent knees steer the labelling (labelling_cues.h).
   LabellingCueParams labelling;
 
@@ -125,6 +131,7 @@ class FusionEngine {
   std::vector<Eigen::Vector3d> sensor_positions_;
   std::vector<SensorSkeleton> sensor_skeletons_;
   std::vector<Skeleton> measurements_;
+  std::vector<JointNoise> measurement_noise_;  // per measurement and joint, m (Kalman R)
   std::vector<double> observation_costs_;
   std::vector<Hypothesis> candidates_;
 };

@@ -33,6 +33,8 @@ struct MethodSpec {
   // The labelling cues (labelling_cues.h): back views and bent knees steer the labelling, and
   // the filter takes each sensor skeleton in the labelling of its own prediction.
   bool labelling_cues = false;
+  // Each measurement enters the filter with its own noise, from its depth and confidence.
+  bool weighted_measurements = false;
   // The dynamic model adds both hypotheses' expected noise to sigma_j (dynamic_model.h);
   // without it eq. 7 is the paper's, sigma_j = speed_j * dt.
   bool hypothesis_noise = true;

@@ -45,9 +45,16 @@ class JointKalmanFilter {
 
   void predict(double dt);
   // r^T S^-1 r for a measurement against the current state.
-  double mahalanobisSquared(const Eigen::Vector3d& measurement) const;
+  double mahalanobisSquared(const Eigen::Vector3d& measurement) const {
+    return mahalanobisSquared(measurement, params_.measurement_noise);
+  }
   // Gated update (Joseph form). Returns true when accepted; the posterior becomes the state.
-  bool update(const Eigen::Vector3d& measurement);
+  bool update(const Eigen::Vector3d& measurement) {
+    return update(measurement, params_.measurement_noise);
+  }
+  // The same for a measurement whose noise (m, std per axis) is its own rather than R's.
+  double mahalanobisSquared(const Eigen::Vector3d& measurement, double measurement_noise) const;
+  bool update(const Eigen::Vector3d& measurement, double measurement_noise);
 
   Eigen::Vector3d position() const { return state_.head<3>(); }
   Eigen::Vector3d velocity() const { return state_.tail<3>(); }

@@ -7,7 +7,9 @@
 #include <array>
 #include <vector>
 
+#include "skeleton_fusion/core/dynamic_model.h"
 #include "skeleton_fusion/core/joint_kalman_filter.h"
+#include "skeleton_fusion/core/pinhole_camera.h"
 #include "skeleton_fusion/core/skeleton_model.h"
 
 namespace skeleton_fusion::core {
@@ -17,13 +19,25 @@ struct GateCounts {
   long rejected = 0;
 };
 
+// NiTE gives 1 to a joint it tracks and 0.5 to one it infers.
+constexpr double kTrackedConfidence = 0.75;
+
+// The noise (m, std per axis) of each joint of a sensor's skeleton as a Kalman measurement:
+// base_noise * (z / 2 m)^depth_exponent, z the joint's depth in that sensor (at least 0.5 m),
+// times inferred_scale for a joint whose confidence is below kTrackedConfidence.
+JointNoise measurementNoise(const Skeleton& skeleton, const PinholeCamera& camera, double base_noise,
+                            double depth_exponent, double inferred_scale);
+
 class SkeletonKalmanFilter {
  public:
   explicit SkeletonKalmanFilter(int order = 1, const KalmanParams& params = KalmanParams());
 
   // One time step of dt seconds with the given measurements (invalid joints are skipped).
   // A joint not yet initialised starts at the per-axis median of its valid measurements.
-  void step(double dt, const std::vector<Skeleton>& measurements);
+  // `noise` (null: R for every measurement) gives each measurement's joints their own noise
+  // (m, std per axis).
+  void step(double dt, const std::vector<Skeleton>& measurements,
+            const std::vector<JointNoise>* noise = nullptr);
   void reset();
   // Exchanges the left and right joints' filters (state, covariance, estimate): the filter has
   // been following a swapped labelling.
