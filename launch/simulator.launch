@@ -5,8 +5,8 @@
        several rigs side by side. -->
   <arg name="rig" default="$(find skeleton_fusion)/config/rig_3_xtion.yaml"
        doc="rig file: the sensors, their poses and intrinsics"/>
-  <arg name="errors" default="$(find skeleton_fusion)/config/nite_error_model.yaml"
-       doc="NiTE error model of the simulated sensors"/>
+  <arg name="errors" default="default"
+       doc="NiTE error model of the simulated sensors: a profile (default, literature, harsh: config/nite_error_model_NAME.yaml) or a .yaml file"/>
   <arg name="motion" default="builtin:demo"
        doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo) or a BVH file"/>
   <arg name="seed" default="1" doc="random seed of the sensors' errors"/>

@@ -1,5 +1,7 @@
 #include "skeleton_fusion/eval/accuracy_metrics.h"
 
+#include "skeleton_fusion/eval/scored_frame.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -88,10 +90,7 @@ void AccuracyAccumulator::add(double stamp, const core::Skeleton& estimate,
     }
   }
 
-  // NaN distances (no joint in common) compare false: not a swap.
-  const double to_truth = core::meanJointDistance(estimate, truth);
-  const double to_mirrored = core::meanJointDistance(estimate, core::mirrored(truth));
-  if (to_mirrored + options_.swap_margin < to_truth) ++swapped_frames_;
+  if (labellingOf(estimate, truth, options_.swap_margin) == Labelling::kSwapped) ++swapped_frames_;
 
   const auto& bones = core::skeletonBones();
   for (size_t bone = 0; bone < bones.size(); ++bone) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <locale>
 #include <sstream>
 
@@ -78,6 +79,32 @@ std::string jsonFigures(const AccuracyFigures& figures) {
   return json;
 }
 
+std::string jsonCommon(const std::optional<CommonJointsFigures>& common) {
+  if (!common) return "null";
+  return "{\"reference\": " + jsonString(common->reference) +
+         ", \"frames\": " + std::to_string(common->frames) +
+         ", \"count\": " + std::to_string(common->count) +
+         ", \"mpjpe_mm\": " + jsonNumber(common->mpjpe * kMillimetresPerMetre) +
+         ", \"reference_mpjpe_mm\": " + jsonNumber(common->reference_mpjpe * kMillimetresPerMetre) +
+         "}";
+}
+
+std::string jsonLabelling(const std::optional<LabellingRecovery>& labelling) {
+  if (!labelling) return "null";
+  std::string durations;
+  for (double duration : labelling->durations) {
+    durations += (durations.empty() ? "" : ", ") + jsonNumber(duration);
+  }
+  return "{\"swapped_frames\": " + std::to_string(labelling->swapped_frames) +
+         ", \"swapped_with_correct_sensor\": " +
+         std::to_string(labelling->swapped_with_correct_sensor) +
+         ", \"episodes\": " + std::to_string(labelling->durations.size()) +
+         ", \"unresolved\": " + std::to_string(labelling->unresolved) +
+         ", \"median_s\": " + jsonNumber(labelling->median()) +
+         ", \"max_s\": " + jsonNumber(labelling->max()) +
+         ", \"durations_s\": [" + durations + "]}";
+}
+
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string quoted = "\"";
@@ -102,12 +129,12 @@ std::string csvLine(const std::string& name, const std::string& joint,
   return line + "\n";
 }
 
-// One decimal, right-aligned in `width`; "-" without data.
-std::string tableCell(double value, int width) {
+// `decimals` decimals, right-aligned in `width`; "-" without data.
+std::string tableCell(double value, int width, int decimals = 1) {
   std::ostringstream stream = classicStream();
   stream << std::setw(width);
   if (std::isfinite(value)) {
-    stream << std::fixed << std::setprecision(1) << value;
+    stream << std::fixed << std::setprecision(decimals) << value;
   } else {
     stream << "-";
   }
@@ -126,8 +153,9 @@ std::string reportTable(const std::vector<ReportRow>& rows) {
   for (size_t level = 0; level < kErrorThresholds.size(); ++level) {
     headers.push_back("<=" + thresholdMillimetres(level) + "mm%");
   }
-  for (const char* header : {"mpjpe_mm", "median_mm", "p95_mm", "max_mm", "swaps",
-                             "jitter_m/s2", "bone_std_mm"}) {
+  for (const char* header : {"missed%", "mpjpe_mm", "common_mm", "ref_common_mm", "median_mm",
+                             "p95_mm", "max_mm", "swaps", "relabel_n", "relabel_med_s",
+                             "relabel_max_s", "jitter_m/s2", "bone_std_mm"}) {
     headers.push_back(header);
   }
   // Control characters would break the alignment (and the terminal): shown as spaces.
@@ -154,11 +182,24 @@ std::string reportTable(const std::vector<ReportRow>& rows) {
     const auto width = [&headers, &column]() {
       return static_cast<int>(std::max<size_t>(headers[column++].size(), 6));
     };
+    const ReportRow& row = rows[index];
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     for (double fraction : figures.within) cells.push_back(tableCell(100.0 * fraction, width()));
-    for (double metres : {figures.mpjpe, figures.median, figures.p95, figures.max}) {
+    const double missed = figures.count > 0 ? static_cast<double>(figures.misses) /
+                                                  static_cast<double>(figures.count)
+                                            : kNaN;
+    cells.push_back(tableCell(100.0 * missed, width()));
+    const double common = row.common ? row.common->mpjpe : kNaN;
+    const double reference_common = row.common ? row.common->reference_mpjpe : kNaN;
+    for (double metres : {figures.mpjpe, common, reference_common, figures.median, figures.p95,
+                          figures.max}) {
       cells.push_back(tableCell(metres * kMillimetresPerMetre, width()));
     }
     cells.push_back(tableCell(std::to_string(figures.swaps), width()));
+    cells.push_back(tableCell(row.labelling ? std::to_string(row.labelling->durations.size()) : "-",
+                              width()));
+    cells.push_back(tableCell(row.labelling ? row.labelling->median() : kNaN, width(), 2));
+    cells.push_back(tableCell(row.labelling ? row.labelling->max() : kNaN, width(), 2));
     cells.push_back(tableCell(figures.jitter, width()));
     cells.push_back(tableCell(figures.bone_std * kMillimetresPerMetre, width()));
 
@@ -181,7 +222,8 @@ std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, lon
       json += jsonString(core::jointName(joint)) + ": {" +
               jsonFigures(summary.per_joint[joint]) + "}";
     }
-    json += "}}";
+    json += "}, \"common\": " + jsonCommon(rows[index].common);
+    json += ", \"labelling\": " + jsonLabelling(rows[index].labelling) + "}";
   }
   json += "], \"latency_s\": " + jsonNumber(latency_s);
   json += ", \"frames\": " + std::to_string(frames) + "}";

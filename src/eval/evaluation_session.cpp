@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "skeleton_fusion/eval/best_sensor.h"
+#include "skeleton_fusion/eval/scored_frame.h"
 
 namespace skeleton_fusion::eval {
 
@@ -84,7 +85,8 @@ double EvaluationSession::latency(bool* estimated) const {
   return found->latency;
 }
 
-ReportRow EvaluationSession::bestSensorRow(double latency, long* frames) const {
+ReportRow EvaluationSession::bestSensorRow(double latency, long* frames,
+                                           std::vector<ScoredFrame>* scored) const {
   // Every sensor capture, by stamp; an instant is the captures within the sync window of its
   // first.
   struct Capture {
@@ -123,8 +125,12 @@ ReportRow EvaluationSession::bestSensorRow(double latency, long* frames) const {
         const Estimate& chosen = *sources[best->sensor];
         const std::optional<core::Skeleton> own_truth = truth_.at(chosen.stamp - latency);
         accumulator.add(chosen.stamp, chosen.skeleton, own_truth ? *own_truth : *truth);
+        // At the instant's stamp, as the fusion stamps a group by its earliest frame.
+        scored->push_back(scoreFrame(stamp, &chosen.skeleton, own_truth ? *own_truth : *truth,
+                                     options_.accuracy.swap_margin));
       } else {
         accumulator.addMissing(stamp, *truth);
+        scored->push_back(scoreFrame(stamp, nullptr, *truth, options_.accuracy.swap_margin));
       }
       ++*frames;
     }
@@ -138,8 +144,12 @@ EvaluationResult EvaluationSession::result() const {
   result.latency = latency(&result.latency_estimated);
   bool any_sensor = false;
   for (const Stream& stream : streams_) any_sensor = any_sensor || stream.is_sensor;
+  const double margin = options_.accuracy.swap_margin;
+  // Each row's frames as scored, in row order, for the comparisons between rows.
+  std::vector<std::vector<ScoredFrame>> scored;
   auto score = [&](const Stream& stream) {
     AccuracyAccumulator accumulator(options_.accuracy);
+    std::vector<ScoredFrame> frames;
     for (const Estimate& estimate : stream.estimates) {
       const std::optional<core::Skeleton> truth = truth_.at(estimate.stamp - result.latency);
       if (!truth) continue;
@@ -148,19 +158,36 @@ EvaluationResult EvaluationSession::result() const {
       } else {
         accumulator.addMissing(estimate.stamp, *truth);
       }
+      frames.push_back(scoreFrame(estimate.stamp, estimate.present ? &estimate.skeleton : nullptr,
+                                  *truth, margin));
     }
-    return ReportRow{stream.name, accumulator.summary()};
+    scored.push_back(std::move(frames));
+    return ReportRow{stream.name, accumulator.summary(), std::nullopt, std::nullopt};
   };
   for (const Stream& stream : streams_) {
     if (stream.is_sensor) result.rows.push_back(score(stream));
   }
+  const std::vector<std::vector<ScoredFrame>> sensors = scored;
+  std::optional<size_t> reference;
   if (any_sensor) {
-    result.rows.push_back(bestSensorRow(result.latency, &result.frames));
+    std::vector<ScoredFrame> frames;
+    result.rows.push_back(bestSensorRow(result.latency, &result.frames, &frames));
+    scored.push_back(std::move(frames));
+    reference = result.rows.size() - 1;
   }
   for (const Stream& stream : streams_) {
     if (!stream.is_sensor) result.rows.push_back(score(stream));
   }
   if (!any_sensor && !result.rows.empty()) result.frames = result.rows.front().summary.frames;
+
+  const double window = options_.sensor_sync_window;
+  for (size_t row = 0; row < result.rows.size(); ++row) {
+    if (reference && row != *reference) {
+      result.rows[row].common =
+          commonJoints(scored[row], scored[*reference], result.rows[*reference].name, window);
+    }
+    if (row >= sensors.size()) result.rows[row].labelling = labellingRecovery(scored[row], sensors, window);
+  }
   return result;
 }
 

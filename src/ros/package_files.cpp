@@ -6,9 +6,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 extern char** environ;
 
@@ -25,6 +27,33 @@ std::string packageFile(const std::string& relative) {
         "file yourself");
   }
   return (fs::path(root) / relative).string();
+}
+
+std::string errorModelFile(const std::string& file_or_profile) {
+  const std::string suffix = ".yaml";
+  const bool is_file = file_or_profile.find('/') != std::string::npos ||
+                       (file_or_profile.size() >= suffix.size() &&
+                        file_or_profile.compare(file_or_profile.size() - suffix.size(),
+                                                suffix.size(), suffix) == 0);
+  if (is_file) return file_or_profile;
+  const std::string prefix = "nite_error_model";
+  const std::string relative = "config/" + prefix +
+                               (file_or_profile == "default" ? "" : "_" + file_or_profile) + suffix;
+  const std::string path = packageFile(relative);
+  if (fs::exists(path)) return path;
+  std::vector<std::string> profiles{"default"};
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path(), error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix + "_", 0) == 0 && entry.path().extension() == suffix) {
+      profiles.push_back(name.substr(prefix.size() + 1, name.size() - prefix.size() - 1 - suffix.size()));
+    }
+  }
+  std::sort(profiles.begin() + 1, profiles.end());
+  std::string known;
+  for (const std::string& profile : profiles) known += (known.empty() ? "" : ", ") + profile;
+  throw std::runtime_error("no error model profile '" + file_or_profile + "' (no " + path +
+                           "); the package's profiles: " + known + ", or name a .yaml file");
 }
 
 std::string packageExecutable(const std::string& name) {

@@ -57,7 +57,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
 void SimulatorRos::start(const ros::SteadyTimerEvent&) {
   try {
     if (spec_.rig_file.empty()) spec_.rig_file = packageFile("config/rig_3_xtion.yaml");
-    if (spec_.errors_file.empty()) spec_.errors_file = packageFile("config/nite_error_model.yaml");
+    spec_.errors_file = errorModelFile(spec_.errors_file.empty() ? "default" : spec_.errors_file);
     restart();
   } catch (const std::exception& error) {
     if (on_refused_) on_refused_(error.what());

@@ -21,9 +21,11 @@ RigSimulator::RigSimulator(const RigConfig& rig, const NiteErrorParams& errors,
   for (size_t k = 0; k < rig_.sensors.size(); ++k) {
     const SensorConfig& sensor = rig_.sensors[k];
     cameras_.push_back(sensor.camera());
-    // Each sensor's tracker gets its own stream of random numbers, derived from the seed.
+    // Each sensor's tracker gets its own stream of random numbers, derived from the seed; the
+    // seed itself is the run's, for the bias common to every sensor.
     trackers_.emplace_back(errors, cameras_.back(), sensor.min_range, sensor.max_range,
-                           options.seed * 7919u + static_cast<unsigned>(k) * 104729u + 17u);
+                           options.seed * 7919u + static_cast<unsigned>(k) * 104729u + 17u,
+                           options.seed);
     phases_.push_back(options.phase_max > 0.0 ? phase(random_) : 0.0);
     next_index_.push_back(0);
   }

@@ -35,7 +35,8 @@ class SimulationOptions {
                    "seconds to simulate: a built-in motion is made so long, a BVH clip cut",
                    "the motion's own");
     options.packageFile("errors", &spec->errors_file, "config/nite_error_model.yaml",
-                        "the NiTE error model");
+                        "the NiTE error model: a file, or a profile's name (default, literature, "
+                        "harsh: config/nite_error_model_NAME.yaml)");
     options.text("bvh-map", &spec->bvh.joint_map_file, "FILE",
                  "YAML map from the 15 skeleton joints to the BVH file's joints (as "
                  "config/bvh_map_cmu.yaml)",
@@ -65,6 +66,13 @@ class SimulationOptions {
           return command_line_->fail(std::string("--") + bvh_only + " is for a BVH --motion, not " +
                                      spec_->motion);
         }
+      }
+    }
+    if (command_line_->given("errors")) {
+      try {
+        spec_->errors_file = errorModelFile(spec_->errors_file);
+      } catch (const std::exception& error) {
+        return command_line_->fail(std::string("--errors: ") + error.what());
       }
     }
     spec_->bvh.positions = sim::parseBvhPositions(positions_);

@@ -29,7 +29,28 @@ std::vector<ReportRow> twoRows(const std::string& first_name = "fusion") {
   for (int frame = 0; frame < 10; ++frame) fusion.add(frame / 30.0, estimate, truth);
   AccuracyAccumulator lost;
   lost.addMissing(0.0, truth);
-  return {{first_name, fusion.summary()}, {"lost", lost.summary()}};
+  ReportRow first{first_name, fusion.summary(), std::nullopt, std::nullopt};
+  return {first, {"lost", lost.summary(), std::nullopt, std::nullopt}};
+}
+
+// twoRows() with the first row's common-joint figures (75 mm against the reference's 50 mm
+// over 140 joints) and labelling recovery (episodes of 0.1 s and 0.4 s, the last unresolved).
+std::vector<ReportRow> twoRowsCompared(const std::string& first_name = "fusion") {
+  std::vector<ReportRow> rows = twoRows(first_name);
+  eval::CommonJointsFigures common;
+  common.reference = "best_sensor";
+  common.frames = 10;
+  common.count = 140;
+  common.mpjpe = 0.075;
+  common.reference_mpjpe = 0.05;
+  rows[0].common = common;
+  eval::LabellingRecovery labelling;
+  labelling.swapped_frames = 4;
+  labelling.swapped_with_correct_sensor = 3;
+  labelling.durations = {0.1, 0.4};
+  labelling.unresolved = 1;
+  rows[0].labelling = labelling;
+  return rows;
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -63,7 +84,7 @@ joints = ["head", "neck", "torso", "left_shoulder", "left_elbow", "left_hand", "
           "right_elbow", "right_hand", "left_hip", "left_knee", "left_foot", "right_hip",
           "right_knee", "right_foot"]
 for row in report["rows"]:
-    assert list(row) == ["name"] + figures + ["per_joint"], list(row)
+    assert list(row) == ["name"] + figures + ["per_joint", "common", "labelling"], list(row)
     assert list(row["within_mm"]) == ["50", "100", "150", "200"]
     assert list(row["per_joint"]) == joints
     for joint in joints:
@@ -77,11 +98,17 @@ assert fusion["per_joint"]["left_hand"]["count"] == 10
 assert lost["mpjpe_mm"] is None and lost["jitter"] is None and lost["misses"] == 15
 assert lost["within_mm"]["200"] == 0
 assert report["latency_s"] == 0.07 and report["frames"] == 10
+assert fusion["common"] == {"reference": "best_sensor", "frames": 10, "count": 140,
+                            "mpjpe_mm": 75, "reference_mpjpe_mm": 50}, fusion["common"]
+assert fusion["labelling"] == {"swapped_frames": 4, "swapped_with_correct_sensor": 3,
+                               "episodes": 2, "unresolved": 1, "median_s": 0.25, "max_s": 0.4,
+                               "durations_s": [0.1, 0.4]}, fusion["labelling"]
+assert lost["common"] is None and lost["labelling"] is None
 )";
 }  // namespace
 
 TEST(EvaluationReport, JsonHasTheExactKeysAndValues) {
-  const std::string json = eval::reportJson(twoRows("best \"sensor\"\\ 1\n\t\x01"), 0.07, 10);
+  const std::string json = eval::reportJson(twoRowsCompared("best \"sensor\"\\ 1\n\t\x01"), 0.07, 10);
   // Precise substrings, checked with or without Python.
   EXPECT_EQ(json.rfind("{\"rows\": [{\"name\": \"best \\\"sensor\\\"\\\\ 1\\n\\t\\u0001\", ", 0),
             0u)
@@ -127,7 +154,7 @@ TEST(EvaluationReport, CsvHasALinePerRowAndJointWithFifteenColumns) {
 }
 
 TEST(EvaluationReport, TableIsAlignedWithPercentAndMillimetres) {
-  const std::string table = eval::reportTable(twoRows("fusion with a long name"));
+  const std::string table = eval::reportTable(twoRowsCompared("fusion with a long name"));
   const std::vector<std::string> all = lines(table);
   ASSERT_EQ(all.size(), 3u);
   for (const std::string& line : all) EXPECT_EQ(line.size(), all[0].size()) << line;
@@ -138,10 +165,24 @@ TEST(EvaluationReport, TableIsAlignedWithPercentAndMillimetres) {
   std::istringstream fusion(all[1].substr(std::string("fusion with a long name").size()));
   std::vector<std::string> cells;
   for (std::string cell; fusion >> cell;) cells.push_back(cell);
-  const std::vector<std::string> expected = {"0.0",  "100.0", "100.0", "100.0",
-                                             "75.0", "75.0",  "75.0",  "75.0",
-                                             "0",    "0.0",   "0.0"};
+  // Within 50..200 mm, missed, MPJPE, common MPJPE, the reference's, median, p95, max,
+  // swaps, labelling episodes, median and max (s), jitter, bone std.
+  const std::vector<std::string> expected = {"0.0",  "100.0", "100.0", "100.0", "0.0",
+                                             "75.0", "75.0",  "50.0",  "75.0",  "75.0",
+                                             "75.0", "0",     "2",     "0.25",  "0.40",
+                                             "0.0",  "0.0"};
   EXPECT_EQ(cells, expected);
+  EXPECT_TRUE(contains(all[0], "missed%"));
+  EXPECT_TRUE(contains(all[0], "common_mm"));
+  EXPECT_TRUE(contains(all[0], "relabel_med_s"));
+  // The lost row: every truth joint missed, no comparison.
+  std::istringstream lost(all[2].substr(4));
+  std::vector<std::string> lost_cells;
+  for (std::string cell; lost >> cell;) lost_cells.push_back(cell);
+  ASSERT_EQ(lost_cells.size(), expected.size());
+  EXPECT_EQ(lost_cells[4], "100.0");
+  EXPECT_EQ(lost_cells[6], "-");
+  EXPECT_EQ(lost_cells[12], "-");
   EXPECT_EQ(all[2].rfind("lost ", 0), 0u);
   EXPECT_TRUE(contains(all[2], " - "));
 }

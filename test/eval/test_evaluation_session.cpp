@@ -71,6 +71,33 @@ TEST(EvaluationSession, RowsInOrderWithTheOracleChoosingPerInstant) {
   EXPECT_EQ(fused.misses, 24 * 15);
 }
 
+TEST(EvaluationSession, CommonJointsAgainstTheOracleAndLabellingOfTheOtherRows) {
+  EvaluationOptions options;
+  options.fixed_latency = 0.0;
+  const eval::EvaluationResult result = makeSession(options, 0.0).result();
+  // The fusion misses frames 30, 40, ... (even ones, where the oracle is 10 mm off): over the
+  // 216 frames both have, 96 even (10 mm) and 120 odd (30 mm) for the oracle, 0 for the fusion.
+  const eval::ReportRow& fused = row(result, "full_mirror");
+  ASSERT_TRUE(fused.common.has_value());
+  EXPECT_EQ(fused.common->reference, "best_sensor");
+  EXPECT_EQ(fused.common->frames, 216);
+  EXPECT_EQ(fused.common->count, 216 * 15);
+  EXPECT_NEAR(fused.common->mpjpe, 0.0, 1e-9);
+  EXPECT_NEAR(fused.common->reference_mpjpe, (96 * 0.01 + 120 * 0.03) / 216, 1e-9);
+  // A sensor against the oracle: every frame.
+  const eval::ReportRow& one = row(result, "xtion1");
+  ASSERT_TRUE(one.common.has_value());
+  EXPECT_NEAR(one.common->mpjpe, 0.03, 1e-9);
+  EXPECT_NEAR(one.common->reference_mpjpe, 0.02, 1e-9);
+  EXPECT_FALSE(row(result, "best_sensor").common.has_value());
+  // Labelling: for the fusion and the oracle, not for the sensors; nothing swapped here.
+  EXPECT_FALSE(one.labelling.has_value());
+  ASSERT_TRUE(fused.labelling.has_value());
+  EXPECT_EQ(fused.labelling->swapped_frames, 0);
+  EXPECT_TRUE(fused.labelling->durations.empty());
+  EXPECT_TRUE(row(result, "best_sensor").labelling.has_value());
+}
+
 // The same walk seen by two sensors with zero-mean noise (20 mm per axis, seeded) stamped
 // `sensor_delay` late, and an exact fusion stream stamped as late.
 EvaluationSession noisySession(const EvaluationOptions& options, double sensor_delay) {

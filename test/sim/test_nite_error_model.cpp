@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "skeleton_fusion/sim/nite_error_model.h"
 
@@ -56,7 +58,7 @@ TEST(NiteErrorModel, MeasuredJitterMatchesTheConfiguredOne) {
   params.jitter_at_2m = 0.02;
   params.jitter_correlation = 0.5;
   const core::PinholeCamera camera = sensorAt({3.0, 0.0, 1.2});
-  NiteErrorModel model(params, camera, 0.5, 5.0, 4);
+  NiteErrorModel model(params, camera, 0.5, 5.0, 4, 1);
   const core::Skeleton truth = standing({0, 0, 0}, 0.0);
   const DepthImage depth = emptyDepth();  // nothing hides anything
   double sum_squares = 0.0;
@@ -83,7 +85,7 @@ TEST(NiteErrorModel, SensorBehindTheSubjectSwapsAtTheConfiguredRate) {
   int mirrored = 0;
   const int trials = 1000;
   for (unsigned seed = 1; seed <= trials; ++seed) {
-    NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, seed);
+    NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, seed, 1);
     const NiteOutput output = model.observe(0.0, truth, depth);
     mirrored += output.mirrored ? 1 : 0;
     if (output.mirrored) {
@@ -95,7 +97,7 @@ TEST(NiteErrorModel, SensorBehindTheSubjectSwapsAtTheConfiguredRate) {
   }
   EXPECT_NEAR(mirrored / static_cast<double>(trials), 0.7, 0.05);
   // Facing the sensor: never swapped.
-  NiteErrorModel facing(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1);
+  NiteErrorModel facing(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1, 1);
   for (int f = 0; f < 50; ++f) EXPECT_FALSE(facing.observe(f / 30.0, standing({0, 0, 0}, 0.0), depth).mirrored);
 }
 
@@ -108,7 +110,7 @@ TEST(NiteErrorModel, HiddenJointSticksToTheNearestVisibleOneWithLowConfidence) {
   for (int y = 120; y < 240; ++y) {
     for (int x = 0; x < 320; ++x) depth.depth[y * 320 + x] = 1.0f;
   }
-  NiteErrorModel model(params, camera, 0.5, 5.0, 1);
+  NiteErrorModel model(params, camera, 0.5, 5.0, 1, 1);
   const NiteOutput output = model.observe(0.0, truth, depth);
   ASSERT_TRUE(output.tracked);
   EXPECT_TRUE(output.hidden[core::kLeftFoot]);
@@ -125,7 +127,7 @@ TEST(NiteErrorModel, HiddenJointSticksToTheNearestVisibleOneWithLowConfidence) {
 TEST(NiteErrorModel, LostOutOfViewAndBackWithANewIdAfterTheDelay) {
   NiteErrorParams params = quiet();
   params.reacquire_delay = 1.0;
-  NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1);
+  NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1, 1);
   const DepthImage depth = emptyDepth();
   EXPECT_TRUE(model.observe(0.0, standing({0, 0, 0}, 0.0), depth).tracked);
   EXPECT_EQ(model.userId(), 1);
@@ -141,7 +143,7 @@ TEST(NiteErrorModel, LostOutOfViewAndBackWithANewIdAfterTheDelay) {
 TEST(NiteErrorModel, SideOnTheFarLegCollapsesOntoTheNearOne) {
   NiteErrorParams params = quiet();
   const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
-  NiteErrorModel model(params, camera, 0.5, 5.0, 1);
+  NiteErrorModel model(params, camera, 0.5, 5.0, 1, 1);
   // Facing +y: the left side (at -x... ) -- the right hip is nearer the sensor on +x.
   const core::Skeleton truth = standing({0, 0, 0}, M_PI / 2);
   const NiteOutput output = model.observe(0.0, truth, emptyDepth());
@@ -154,7 +156,7 @@ TEST(NiteErrorModel, StampsCarryTheClockOffsetAndJitter) {
   NiteErrorParams params = quiet();
   params.clock_offset_max = 0.005;
   params.stamp_jitter = 0.001;
-  NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 9);
+  NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 9, 1);
   EXPECT_LE(std::abs(model.clockOffset()), 0.005);
   double sum = 0.0, sum_squares = 0.0;
   const int n = 4000;
@@ -182,4 +184,237 @@ TEST(NiteErrorModel, ParameterFileErrorsNameTheKey) {
   EXPECT_NE(errorOf("jitter_at_2m: 0.01\nmirror_prob: 0.5\n").find("line 2: unknown key 'mirror_prob'"), std::string::npos);
   EXPECT_NE(errorOf("outlier_range: far\n").find("outlier_range is not a number"), std::string::npos);
   EXPECT_NE(errorOf("mirror_probability: 1.5\n").find("mirror_probability = 1.5 is outside 0..1"), std::string::npos);
+}
+
+namespace {
+
+// The jitter of joint `joint` (camera frame) over `frames` frames at `rate` Hz of a person
+// standing still 3 m from the sensor, nothing hidden.
+std::vector<Eigen::Vector3d> jitterSeries(const NiteErrorParams& params, double rate, int frames,
+                                          int joint, unsigned seed) {
+  const core::PinholeCamera camera = sensorAt({3.0, 0.0, 1.2});
+  NiteErrorModel model(params, camera, 0.5, 5.0, seed, 1);
+  const core::Skeleton truth = standing({0, 0, 0}, 0.0);
+  const DepthImage depth = emptyDepth();
+  std::vector<Eigen::Vector3d> series;
+  for (int f = 0; f < frames; ++f) {
+    const NiteOutput output = model.observe(f / rate, truth, depth);
+    series.push_back(output.skeleton.positions[joint] - camera.toCamera(truth.positions[joint]));
+  }
+  return series;
+}
+
+// Sample autocorrelation at `lag` of one axis, pooled over the series given.
+double autocorrelation(const std::vector<std::vector<Eigen::Vector3d>>& all, int axis, int lag) {
+  double products = 0.0, squares = 0.0;
+  for (const auto& series : all) {
+    for (size_t i = 0; i < series.size(); ++i) {
+      squares += series[i][axis] * series[i][axis];
+      if (i + lag < series.size()) products += series[i][axis] * series[i + lag][axis];
+    }
+  }
+  return products / squares;
+}
+
+}  // namespace
+
+TEST(NiteErrorModel, JitterCorrelationAtLagKIsExpOfMinusKDtOverTheTimeConstant) {
+  NiteErrorParams params = quiet();
+  params.jitter_at_2m = 0.02;
+  params.jitter_time_constant = 0.15;
+  // At 30 Hz and at 60 Hz: the correlation depends on the time lag, not on the frame lag.
+  for (const double rate : {30.0, 60.0}) {
+    std::vector<std::vector<Eigen::Vector3d>> all;
+    for (const int joint : {core::kTorso, core::kHead, core::kNeck, core::kLeftHip}) {
+      all.push_back(jitterSeries(params, rate, 6000, joint, 11 + joint));
+    }
+    for (const int lag : {1, 3, 6, 12}) {
+      const double expected = std::exp(-lag / rate / 0.15);
+      for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_NEAR(autocorrelation(all, axis, lag), expected, 0.05)
+            << rate << " Hz, lag " << lag << ", axis " << axis << ", seeds 11..";
+      }
+    }
+  }
+}
+
+TEST(NiteErrorModel, AxialJitterIsTheRatioTimesTheLateralOne) {
+  NiteErrorParams params = quiet();
+  params.jitter_at_2m = 0.01;
+  params.jitter_time_constant = 0.1;
+  params.jitter_axial_ratio = 2.5;
+  const std::vector<Eigen::Vector3d> series = jitterSeries(params, 30.0, 20000, core::kTorso, 5);
+  Eigen::Vector3d squares = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& error : series) squares += error.cwiseProduct(error);
+  const Eigen::Vector3d std_dev = (squares / series.size()).cwiseSqrt();
+  // The lateral std is jitter_at_2m (z / 2)^2 at the torso's depth.
+  const double z = sensorAt({3.0, 0.0, 1.2}).toCamera(standing({0, 0, 0}, 0.0).positions[core::kTorso]).z();
+  const double lateral = 0.01 * (z / 2.0) * (z / 2.0);
+  EXPECT_NEAR(std_dev.x(), lateral, 0.08 * lateral) << "seed 5";
+  EXPECT_NEAR(std_dev.y(), lateral, 0.08 * lateral);
+  EXPECT_NEAR(std_dev.z() / std_dev.x(), 2.5, 0.2);
+}
+
+TEST(NiteErrorModel, FixedHipBiasMovesTheHipsUpAndOutwardInTheBodyFrame) {
+  NiteErrorParams params = quiet();
+  params.bias_hip_up = 0.05;
+  params.bias_hip_out = 0.03;
+  params.bias_shoulder_forward = 0.02;
+  const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
+  NiteErrorModel model(params, camera, 0.5, 5.0, 1, 1);
+  // Facing +y (heading pi/2): the person's left is -x, forward +y. Seen from +x, side-on but
+  // the legs are not collapsed onto the hips.
+  const core::Skeleton truth = standing({0, 0, 0}, M_PI / 2);
+  const NiteOutput output = model.observe(0.0, truth, emptyDepth());
+  const auto expected = [&](int joint, const Eigen::Vector3d& offset) {
+    return camera.toCamera(truth.positions[joint] + offset);
+  };
+  EXPECT_LT((output.skeleton.positions[core::kLeftHip] - expected(core::kLeftHip, {-0.03, 0, 0.05})).norm(), 1e-9);
+  EXPECT_LT((output.skeleton.positions[core::kRightHip] - expected(core::kRightHip, {0.03, 0, 0.05})).norm(), 1e-9);
+  EXPECT_LT((output.skeleton.positions[core::kLeftShoulder] - expected(core::kLeftShoulder, {0, 0.02, 0})).norm(), 1e-9);
+  EXPECT_LT((output.skeleton.positions[core::kHead] - expected(core::kHead, {0, 0, 0})).norm(), 1e-9);
+}
+
+TEST(NiteErrorModel, CommonBiasIsTheSameForEverySensorOfARunAndTheOwnPartDiffers) {
+  NiteErrorParams params = quiet();
+  params.bias_common_std = 0.04;
+  const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
+  const NiteErrorModel a(params, camera, 0.5, 5.0, 101, 7), b(params, camera, 0.5, 5.0, 202, 7);
+  const NiteErrorModel other_run(params, camera, 0.5, 5.0, 101, 8);
+  for (int joint = 0; joint < core::kJointCount; ++joint) {
+    EXPECT_EQ(a.bias()[joint], b.bias()[joint]) << core::jointName(joint);
+    EXPECT_GT(a.bias()[joint].norm(), 0.0);
+  }
+  EXPECT_NE(a.bias()[core::kLeftHip], other_run.bias()[core::kLeftHip]);
+
+  // Own part only: two sensors of a run differ, and over many sensors the per-axis std is
+  // bias_sensor_std at hips and shoulders, times bias_other_joints_ratio elsewhere.
+  params.bias_common_std = 0.0;
+  params.bias_sensor_std = 0.03;
+  params.bias_other_joints_ratio = 0.5;
+  double hip_squares = 0.0, hand_squares = 0.0;
+  const int sensors = 2000;
+  for (int s = 0; s < sensors; ++s) {
+    const NiteErrorModel sensor(params, camera, 0.5, 5.0, 1000 + s, 7);
+    hip_squares += sensor.bias()[core::kLeftHip].squaredNorm() / 3.0;
+    hand_squares += sensor.bias()[core::kRightHand].squaredNorm() / 3.0;
+  }
+  EXPECT_NEAR(std::sqrt(hip_squares / sensors), 0.03, 0.0015) << "seeds 1000..2999";
+  EXPECT_NEAR(std::sqrt(hand_squares / sensors), 0.015, 0.00075);
+  const NiteErrorModel c(params, camera, 0.5, 5.0, 101, 7), d(params, camera, 0.5, 5.0, 202, 7);
+  EXPECT_NE(c.bias()[core::kLeftHip], d.bias()[core::kLeftHip]);
+}
+
+TEST(NiteErrorModel, BurstsHitHandsAndFeetOnlyAndLastWithinTheirBounds) {
+  NiteErrorParams params = quiet();
+  params.burst_rate = 1.0;
+  params.burst_min_duration = 0.1;
+  params.burst_max_duration = 0.5;
+  params.burst_offset = 0.3;
+  const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
+  NiteErrorModel model(params, camera, 0.5, 5.0, 3, 1);
+  const core::Skeleton truth = standing({0, 0, 0}, 0.0);
+  const DepthImage depth = emptyDepth();
+  const double rate = 30.0, dt = 1.0 / rate;
+  const int frames = 30 * 600;
+  std::array<int, core::kJointCount> run{};
+  std::array<Eigen::Vector3d, core::kJointCount> shift;
+  std::vector<double> durations;
+  int frames_outside = 0;
+  for (int f = 0; f < frames; ++f) {
+    const double t = f * dt;
+    const NiteOutput output = model.observe(t, truth, depth);
+    for (int joint = 0; joint < core::kJointCount; ++joint) {
+      const Eigen::Vector3d offset = output.skeleton.positions[joint] - camera.toCamera(truth.positions[joint]);
+      const double error = offset.norm();
+      if (model.inBurst(joint, t)) {
+        // A burst keeps its shift: a new shift is a new burst begun as the last one ended.
+        if (run[joint] > 0 && (offset - shift[joint]).norm() > 1e-9) {
+          durations.push_back(run[joint] * dt);
+          run[joint] = 0;
+        }
+        shift[joint] = offset;
+        ++run[joint];
+        EXPECT_GE(error, 0.15 - 1e-9);
+        EXPECT_LE(error, 0.3 + 1e-9);
+      } else {
+        EXPECT_LT(error, 1e-9) << core::jointName(joint) << " at " << t << " s";
+        if (run[joint] > 0) durations.push_back(run[joint] * dt);
+        run[joint] = 0;
+        if (joint == core::kLeftHand) ++frames_outside;
+      }
+    }
+  }
+  for (const int central : {core::kHead, core::kTorso, core::kLeftElbow, core::kRightKnee}) {
+    EXPECT_EQ(run[central], 0);
+  }
+  ASSERT_GT(durations.size(), 100u) << "seed 3";
+  for (const double duration : durations) {
+    EXPECT_GE(duration, 0.1 - dt - 1e-9);
+    EXPECT_LE(duration, 0.5 + dt + 1e-9);
+  }
+  // Onsets at burst_rate per second out of a burst: per joint about 1 per s outside bursts.
+  const double onsets_per_joint = durations.size() / 4.0;
+  EXPECT_NEAR(onsets_per_joint / (frames_outside * dt), 1.0, 0.15);
+}
+
+TEST(NiteErrorModel, HiddenLimbsCollapseOntoTheTorsoWithConfidenceOneHalf) {
+  NiteErrorParams params = quiet();
+  params.hidden_stick_weight = 0.0;
+  params.hidden_collapse_weight = 1.0;
+  const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
+  const core::Skeleton truth = standing({0, 0, 0}, 0.0);
+  // A wall 1 m in front of the sensor hides everything below the image's middle row.
+  DepthImage depth = emptyDepth();
+  for (int y = 120; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) depth.depth[y * 320 + x] = 1.0f;
+  }
+  NiteErrorModel model(params, camera, 0.5, 5.0, 1, 1);
+  const NiteOutput output = model.observe(0.0, truth, depth);
+  ASSERT_TRUE(output.hidden[core::kLeftFoot]);
+  ASSERT_TRUE(output.hidden[core::kRightKnee]);
+  ASSERT_TRUE(output.hidden[core::kLeftHip]);
+  const Eigen::Vector3d torso = camera.toCamera(truth.positions[core::kTorso]);
+  EXPECT_LT((output.skeleton.positions[core::kLeftFoot] - torso).norm(), 1e-9);
+  EXPECT_LT((output.skeleton.positions[core::kRightKnee] - torso).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(output.skeleton.confidences[core::kLeftFoot], 0.5);
+  EXPECT_DOUBLE_EQ(output.skeleton.confidences[core::kRightKnee], 0.5);
+  // A hip is not a limb joint: hidden, low confidence, but where it is.
+  EXPECT_LT((output.skeleton.positions[core::kLeftHip] - camera.toCamera(truth.positions[core::kLeftHip])).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(output.skeleton.confidences[core::kLeftHip], 0.5);
+
+  // Half-way: the foot halfway between itself and the torso.
+  params.hidden_collapse_weight = 0.5;
+  NiteErrorModel half(params, camera, 0.5, 5.0, 1, 1);
+  const Eigen::Vector3d foot = camera.toCamera(truth.positions[core::kLeftFoot]);
+  EXPECT_LT((half.observe(0.0, truth, depth).skeleton.positions[core::kLeftFoot] - 0.5 * (foot + torso)).norm(), 1e-9);
+}
+
+TEST(NiteErrorModel, MirrorProbabilityOneMirrorsEveryBackView) {
+  NiteErrorParams params = quiet();
+  params.mirror_probability = 1.0;
+  const DepthImage depth = emptyDepth();
+  for (unsigned seed = 1; seed <= 200; ++seed) {
+    NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, seed, 1);
+    // Turning away and back ten times, starting either way.
+    for (int f = 0; f < 40; ++f) {
+      const bool away = ((f / 2) + seed) % 2 == 0;
+      const NiteOutput output = model.observe(f / 30.0, standing({0, 0, 0}, away ? M_PI : 0.0), depth);
+      ASSERT_EQ(output.mirrored, away) << "seed " << seed << ", frame " << f;
+    }
+  }
+}
+
+TEST(NiteErrorModel, CorrelationAndTimeConstantTogetherAreRefused) {
+  auto errorOf = [](const std::string& text) {
+    try {
+      parseNiteErrorParams(text, "errors.yaml");
+    } catch (const std::runtime_error& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errorOf("jitter_correlation: 0.5\njitter_time_constant: 0.15\n").find("give one of them"), std::string::npos);
+  EXPECT_EQ(errorOf("jitter_correlation: 0.5\njitter_time_constant: 0\n"), "");
+  EXPECT_NE(errorOf("burst_min_duration: 0.6\n").find("burst_min_duration = 0.6 is above burst_max_duration = 0.5"), std::string::npos);
 }

@@ -16,6 +16,7 @@
 #include "skeleton_fusion/eval/accuracy_metrics.h"
 #include "skeleton_fusion/eval/evaluation_report.h"
 #include "skeleton_fusion/eval/latency_search.h"
+#include "skeleton_fusion/eval/scored_frame.h"
 #include "skeleton_fusion/eval/truth_track.h"
 
 namespace skeleton_fusion::eval {
@@ -30,7 +31,11 @@ struct EvaluationOptions {
 };
 
 struct EvaluationResult {
-  std::vector<ReportRow> rows;  // sensors, best_sensor, then the others (see declareStream)
+  // Sensors, best_sensor, then the others (see declareStream). Every row but best_sensor has
+  // its common-joint figures against best_sensor (when there is a sensor), every row but the
+  // sensors' its labelling recovery against the sensors' rows, both with sensor_sync_window
+  // as the pairing window.
+  std::vector<ReportRow> rows;
   double latency = 0.0;         // s, used to score (estimated or fixed)
   bool latency_estimated = false;
   long frames = 0;              // instants scored in the best_sensor row (or the first row)
@@ -68,7 +73,8 @@ class EvaluationSession {
 
   Stream& stream(const std::string& name, bool is_sensor);
   double latency(bool* estimated) const;
-  ReportRow bestSensorRow(double latency, long* frames) const;
+  // Also each instant's frame as scored, at the instant's stamp, into *scored.
+  ReportRow bestSensorRow(double latency, long* frames, std::vector<ScoredFrame>* scored) const;
 
   EvaluationOptions options_;
   TruthTrack truth_;

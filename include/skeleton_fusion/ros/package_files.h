@@ -12,6 +12,13 @@ namespace skeleton_fusion {
 // std::runtime_error saying what to do when rospack does not know the package.
 std::string packageFile(const std::string& relative);
 
+// A NiTE error model named by file or by profile: a name without '/' and not ending in .yaml
+// is a profile, "default" the package's config/nite_error_model.yaml and NAME its
+// config/nite_error_model_NAME.yaml; anything else is a file, returned as given. Throws
+// std::runtime_error naming the profile and listing the package's profiles when there is no
+// such profile.
+std::string errorModelFile(const std::string& file_or_profile);
+
 // An executable of the package (e.g. "plot_accuracy"), beside the running executable, as
 // catkin installs (and relays in a devel space) the package's scripts. Throws
 // std::runtime_error naming the path looked at when it is not there.

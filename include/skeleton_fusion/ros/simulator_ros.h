@@ -1,7 +1,8 @@
 // The simulated rig, live: publishes what a rig of real driver nodelets would, at the sensors'
 // rates, in ROS time. Parameters (private namespace), each with its default:
 //   ~rig          (string) rig file                      config/rig_3_xtion.yaml
-//   ~errors       (string) NiTE error model file         config/nite_error_model.yaml
+//   ~errors       (string) NiTE error model: a file, or a profile (default, literature,
+//                          harsh: config/nite_error_model_NAME.yaml)   default
 //   ~motion       (string) FILE.bvh or builtin:NAME      builtin:demo
 //   ~seed         (int)    random seed                   1
 //   ~rate         (double) Hz of every sensor; 0 = the rig file's   0
