@@ -75,12 +75,13 @@ TEST(EvaluationSession, CommonJointsAgainstTheOracleAndLabellingOfTheOtherRows) 
   EvaluationOptions options;
   options.fixed_latency = 0.0;
   const eval::EvaluationResult result = makeSession(options, 0.0).result();
-  // The fusion misses frames 30, 40, ... (even ones, where the oracle is 10 mm off): over the
-  // 216 frames both have, 96 even (10 mm) and 120 odd (30 mm) for the oracle, 0 for the fusion.
+  // The fusion misses frames 30, 40, ... (even ones, where the oracle is 10 mm off): of the
+  // 240 frame pairs, the 216 both have count, 96 even (10 mm) and 120 odd (30 mm) for the
+  // oracle, 0 for the fusion.
   const eval::ReportRow& fused = row(result, "full_mirror");
   ASSERT_TRUE(fused.common.has_value());
   EXPECT_EQ(fused.common->reference, "best_sensor");
-  EXPECT_EQ(fused.common->frames, 216);
+  EXPECT_EQ(fused.common->frames, 240);
   EXPECT_EQ(fused.common->count, 216 * 15);
   EXPECT_NEAR(fused.common->mpjpe, 0.0, 1e-9);
   EXPECT_NEAR(fused.common->reference_mpjpe, (96 * 0.01 + 120 * 0.03) / 216, 1e-9);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "skeleton_fusion/sim/nite_error_model.h"
@@ -49,6 +50,16 @@ NiteErrorParams quiet() {
   params.stamp_jitter = 0.0;
   params.clock_offset_max = 0.0;
   return params;
+}
+
+// The message parseNiteErrorParams throws for `text`; empty when it accepts it.
+std::string errorOf(const std::string& text) {
+  try {
+    parseNiteErrorParams(text, "errors.yaml");
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "";
 }
 
 }  // namespace
@@ -173,14 +184,6 @@ TEST(NiteErrorModel, ParameterFileErrorsNameTheKey) {
   const NiteErrorParams params = loadNiteErrorParams(SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml");
   EXPECT_DOUBLE_EQ(params.mirror_probability, NiteErrorParams().mirror_probability);
   EXPECT_DOUBLE_EQ(params.jitter_at_2m, NiteErrorParams().jitter_at_2m);
-  auto errorOf = [](const std::string& text) {
-    try {
-      parseNiteErrorParams(text, "errors.yaml");
-    } catch (const std::runtime_error& error) {
-      return std::string(error.what());
-    }
-    return std::string();
-  };
   EXPECT_NE(errorOf("jitter_at_2m: 0.01\nmirror_prob: 0.5\n").find("line 2: unknown key 'mirror_prob'"), std::string::npos);
   EXPECT_NE(errorOf("outlier_range: far\n").find("outlier_range is not a number"), std::string::npos);
   EXPECT_NE(errorOf("mirror_probability: 1.5\n").find("mirror_probability = 1.5 is outside 0..1"), std::string::npos);
@@ -364,13 +367,15 @@ TEST(NiteErrorModel, HiddenLimbsCollapseOntoTheTorsoWithConfidenceOneHalf) {
   params.hidden_collapse_weight = 1.0;
   const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
   const core::Skeleton truth = standing({0, 0, 0}, 0.0);
-  // A wall 1 m in front of the sensor hides everything below the image's middle row.
+  // A wall 1 m in front of the sensor hides everything below row 100: the hips (row ~114)
+  // and below, not the torso (row ~84).
   DepthImage depth = emptyDepth();
-  for (int y = 120; y < 240; ++y) {
+  for (int y = 100; y < 240; ++y) {
     for (int x = 0; x < 320; ++x) depth.depth[y * 320 + x] = 1.0f;
   }
   NiteErrorModel model(params, camera, 0.5, 5.0, 1, 1);
   const NiteOutput output = model.observe(0.0, truth, depth);
+  ASSERT_FALSE(output.hidden[core::kTorso]);
   ASSERT_TRUE(output.hidden[core::kLeftFoot]);
   ASSERT_TRUE(output.hidden[core::kRightKnee]);
   ASSERT_TRUE(output.hidden[core::kLeftHip]);
@@ -406,15 +411,32 @@ TEST(NiteErrorModel, MirrorProbabilityOneMirrorsEveryBackView) {
 }
 
 TEST(NiteErrorModel, CorrelationAndTimeConstantTogetherAreRefused) {
-  auto errorOf = [](const std::string& text) {
-    try {
-      parseNiteErrorParams(text, "errors.yaml");
-    } catch (const std::runtime_error& error) {
-      return std::string(error.what());
-    }
-    return std::string();
-  };
   EXPECT_NE(errorOf("jitter_correlation: 0.5\njitter_time_constant: 0.15\n").find("give one of them"), std::string::npos);
   EXPECT_EQ(errorOf("jitter_correlation: 0.5\njitter_time_constant: 0\n"), "");
   EXPECT_NE(errorOf("burst_min_duration: 0.6\n").find("burst_min_duration = 0.6 is above burst_max_duration = 0.5"), std::string::npos);
+}
+
+TEST(NiteErrorModel, EveryShippedProfileLoadsAndSetsWhatItSays) {
+  const std::string config = SKELETON_FUSION_SOURCE_DIR "/config/";
+  const NiteErrorParams literature = loadNiteErrorParams(config + "nite_error_model_literature.yaml");
+  EXPECT_DOUBLE_EQ(literature.jitter_time_constant, 0.15);
+  EXPECT_DOUBLE_EQ(literature.jitter_axial_ratio, 2.0);
+  EXPECT_GT(literature.bias_hip_up, 0.0);
+  EXPECT_GT(literature.burst_rate, 0.0);
+  EXPECT_DOUBLE_EQ(literature.hidden_confidence, 0.5);
+  const NiteErrorParams harsh = loadNiteErrorParams(config + "nite_error_model_harsh.yaml");
+  EXPECT_DOUBLE_EQ(harsh.mirror_probability, 1.0);
+  EXPECT_GT(harsh.hidden_collapse_weight, literature.hidden_collapse_weight);
+  // The default file leaves every new error off: each key as the struct's default (off).
+  const NiteErrorParams defaults = loadNiteErrorParams(config + "nite_error_model.yaml");
+  for (double NiteErrorParams::*key :
+       {&NiteErrorParams::jitter_time_constant, &NiteErrorParams::jitter_axial_ratio,
+        &NiteErrorParams::bias_common_std, &NiteErrorParams::bias_sensor_std,
+        &NiteErrorParams::bias_hip_up, &NiteErrorParams::bias_hip_out,
+        &NiteErrorParams::bias_shoulder_up, &NiteErrorParams::burst_rate,
+        &NiteErrorParams::hidden_collapse_weight}) {
+    EXPECT_DOUBLE_EQ(defaults.*key, NiteErrorParams().*key);
+  }
+  EXPECT_DOUBLE_EQ(NiteErrorParams().burst_rate, 0.0);
+  EXPECT_DOUBLE_EQ(NiteErrorParams().jitter_axial_ratio, 1.0);
 }
