@@ -75,3 +75,8 @@ knee_flexion: 0.04  # m
 side_on_angle: 60.0  # degrees
 relabel_votes: 3.0
 relabel_decay: 0.8
+# full_mirror only. 1: once the fusion follows a labelling, the knees are judged on the mean of
+# the sensors' skeletons put in that labelling, so that one sensor's constant joint bias (NiTE
+# places hips and knees a few cm off, differently per view) cannot pass for bent knees; 0: on
+# each sensor's skeleton. Default 1.
+knees_of_consensus: 1

@@ -197,7 +197,9 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
       skeleton_pointers_.push_back(sensors_[k].has_skeleton ? &sensors_[k].skeleton : nullptr);
       sensor_positions_.push_back(inputs[k].camera.position());
     }
-    cues_.findReferences(skeleton_pointers_, sensor_positions_);
+    const bool started = filter_.estimate().validJointCount() > 0;
+    const Skeleton labelling = started ? filter_.predictAhead(dt) : Skeleton();
+    cues_.findReferences(skeleton_pointers_, sensor_positions_, started ? &labelling : nullptr);
     stats_.labelling = cues_.counts();
   }
 

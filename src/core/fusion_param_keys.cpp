@@ -31,6 +31,7 @@ const std::vector<FusionNumberKey>& fusionNumberKeys() {
       {"knee_flexion", false, -kBig, kBig, [](P* p, double v) { p->labelling.knee_flexion = v; }},
       {"side_on_angle", false, -kBig, kBig, [](P* p, double v) { p->labelling.side_on_angle = v; }},
       {"relabel_votes", false, -kBig, kBig, [](P* p, double v) { p->labelling.relabel_votes = v; }},
+      {"knees_of_consensus", false, -kBig, kBig, [](P* p, double v) { p->labelling.knees_of_consensus = v; }},
       {"relabel_decay", false, -kBig, kBig, [](P* p, double v) { p->labelling.relabel_decay = v; }},
       {"kalman/reference_step", false, -kBig, kBig, [](P* p, double v) { p->kalman.reference_step = v; }},
       {"kalman/position_process_noise", false, -kBig, kBig,

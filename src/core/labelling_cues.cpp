@@ -1,15 +1,28 @@
 #include "skeleton_fusion/core/labelling_cues.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace skeleton_fusion::core {
 
 LabellingCues::LabellingCues(const LabellingCueParams& params) : params_(params) {}
 
+void LabellingCues::judgeKnees(const Skeleton& skeleton) {
+  const double flexion = kneeFlexion(skeleton);
+  if (std::abs(flexion) <= params_.knee_flexion) return;
+  references_.push_back(flexion > 0.0 ? skeleton : mirrored(skeleton));
+  ++counts_.bent_knee_views;
+}
+
 void LabellingCues::findReferences(const std::vector<const Skeleton*>& skeletons,
-                                   const std::vector<Eigen::Vector3d>& sensor_positions) {
+                                   const std::vector<Eigen::Vector3d>& sensor_positions,
+                                   const Skeleton* labelling) {
   references_.clear();
+  const bool of_consensus = params_.knees_of_consensus > 0.5 && labelling != nullptr &&
+                            labelling->validJointCount() > 0;
+  Skeleton consensus;
+  std::array<int, kJointCount> counts{};
   const double back_view_cosine = std::cos(params_.back_view_angle * M_PI / 180.0);
   const double side_on_cosine = std::cos(params_.side_on_angle * M_PI / 180.0);
   for (size_t k = 0; k < skeletons.size(); ++k) {
@@ -26,14 +39,26 @@ void LabellingCues::findReferences(const std::vector<const Skeleton*>& skeletons
       continue;
     }
     const bool side_on = std::abs(facing_cosine) < side_on_cosine;
-    if (params_.knee_flexion > 0.0 && !side_on) {
-      const double flexion = kneeFlexion(*skeleton);
-      if (std::abs(flexion) > params_.knee_flexion) {
-        references_.push_back(flexion > 0.0 ? *skeleton : mirrored(*skeleton));
-        ++counts_.bent_knee_views;
-      }
+    if (params_.knee_flexion <= 0.0 || side_on) continue;
+    if (!of_consensus) {
+      judgeKnees(*skeleton);
+      continue;
+    }
+    const Skeleton oriented = orientedLike(*skeleton, *labelling);
+    for (int joint = 0; joint < kJointCount; ++joint) {
+      if (!oriented.isValid(joint)) continue;
+      consensus.positions[joint] += oriented.positions[joint];
+      consensus.confidences[joint] += oriented.confidences[joint];
+      ++counts[joint];
     }
   }
+  if (!of_consensus) return;
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (counts[joint] == 0) continue;
+    consensus.positions[joint] /= counts[joint];
+    consensus.confidences[joint] /= counts[joint];
+  }
+  if (consensus.validJointCount() > 0) judgeKnees(consensus);
 }
 
 bool LabellingCues::contradicts(const Skeleton& labelling) {

@@ -94,3 +94,33 @@ TEST(LabellingCues, AHypothesisPaysPerReferenceItIsLabelledAgainst) {
   EXPECT_DOUBLE_EQ(cues.cost(person), 0.0);
   EXPECT_DOUBLE_EQ(cues.cost(mirrored(person)), 14.0);
 }
+
+TEST(LabellingCues, OneSensorsKneeBiasIsOutvotedWhenKneesAreJudgedOnTheConsensus) {
+  // Straight legs seen from the front by three sensors; the third places its knees 0.10 m
+  // behind the hip-foot line (a constant NiTE bias, not a bent knee).
+  Skeleton straight = walkingSkeleton(0.0);
+  for (int leg : {0, 1}) {
+    const int hip = leg == 0 ? kLeftHip : kRightHip;
+    const int knee = leg == 0 ? kLeftKnee : kRightKnee;
+    const int foot = leg == 0 ? kLeftFoot : kRightFoot;
+    straight.positions[knee] = 0.5 * (straight.positions[hip] + straight.positions[foot]);
+  }
+  ASSERT_NEAR(kneeFlexion(straight), 0.0, 1e-9);
+  const Skeleton biased = withKneesBent(straight, -0.10);
+  ASSERT_LT(kneeFlexion(biased), -0.04);
+  const std::vector<const Skeleton*> skeletons = {&straight, &straight, &biased};
+  const std::vector<Eigen::Vector3d> positions = {sensorAt(straight, 0.0), sensorAt(straight, 30.0),
+                                                  sensorAt(straight, -30.0)};
+  LabellingCueParams params;
+  params.knees_of_consensus = 0.0;
+  LabellingCues each(params);
+  each.findReferences(skeletons, positions, &straight);
+  ASSERT_EQ(each.references().size(), 1u);  // the biased view says "mirrored"
+  EXPECT_FALSE(labelledLike(each.references()[0], biased));
+  LabellingCues consensus;  // knees_of_consensus 1: the mean's knees are 0.033 m back, within 0.04
+  consensus.findReferences(skeletons, positions, &straight);
+  EXPECT_TRUE(consensus.references().empty());
+  // Without a labelling to follow there is no consensus yet: each view is judged.
+  consensus.findReferences(skeletons, positions, nullptr);
+  EXPECT_EQ(consensus.references().size(), 1u);
+}

@@ -27,6 +27,10 @@ struct LabellingCueParams {
   double labelling_cost = 50.0;    // per hypothesis and reference it is labelled against
   double relabel_votes = 3.0;      // votes against a labelling that mirror it (4 frames of one view)
   double relabel_decay = 0.8;      // fraction of the votes kept from one frame to the next
+  // 1: once there is a labelling to follow, the knees are judged on the mean of the sensors'
+  // skeletons put in that labelling (a sensor's constant joint bias averages out) rather than
+  // on each sensor's skeleton; 0: on each.
+  double knees_of_consensus = 1.0;
 };
 
 struct LabellingCueCounts {
@@ -42,9 +46,11 @@ class LabellingCues {
   const LabellingCueParams& params() const { return params_; }
 
   // This frame's references from the sensors' skeletons (null for a sensor without one) and
-  // the sensors' positions in the same frame.
+  // the sensors' positions in the same frame; `labelling` (null before there is one) is the
+  // labelling the fusion follows, for the knees of the consensus.
   void findReferences(const std::vector<const Skeleton*>& skeletons,
-                      const std::vector<Eigen::Vector3d>& sensor_positions);
+                      const std::vector<Eigen::Vector3d>& sensor_positions,
+                      const Skeleton* labelling = nullptr);
   const std::vector<Skeleton>& references() const { return references_; }
 
   // Adds this frame's votes on `labelling`; true when they say it is mirrored (the votes are
@@ -58,6 +64,9 @@ class LabellingCues {
 
  private:
   LabellingCueParams params_;
+  // The knee cue on one skeleton: appends it (or its mirrored copy) when its knees say so.
+  void judgeKnees(const Skeleton& skeleton);
+
   std::vector<Skeleton> references_;
   double votes_ = 0.0;
   LabellingCueCounts counts_;
