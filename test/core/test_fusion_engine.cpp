@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "skeleton_fusion/core/fusion_engine.h"
 #include "synthetic_scene.h"
@@ -310,4 +311,69 @@ TEST(FusionEngine, BackViewsCorrectASwappedStart) {
   ASSERT_GT(back_views, 20) << "the scene must give sensor 1 back views that keep the labels";
   EXPECT_GT(without_cue, 30) << "without the cue the swapped start persists";
   EXPECT_EQ(swappedOutputsAfterASwappedStart(120.0, &back_views), 0);
+}
+
+// The paper's method recomputed by hand: each frame's hypotheses (the two sensors, then the
+// order-1 filter fed with both from the first frame on), eq. 5-6 against the masks, eq. 7 with
+// sigma_j = speed_j * dt and no noise terms, and the best path over exactly the last M frames
+// by brute force. The engine's zero-lag output must be that path's end, frame after frame.
+TEST(FusionEngine, PaperMethodIsEquationsFiveToSevenOverASlidingWindow) {
+  FusionParams params = paramsFor(FusionMethod::kPaper);
+  params.window = 3;
+  params.lag = 1;
+  FusionEngine engine(params);
+  SkeletonKalmanFilter filter(1, params.kalman);
+  const ObservationModel observation(params.observation);
+  const DynamicModel dynamics(params.joint_speed_sigmas, params.sigma_scale, 0.0);
+  std::vector<std::vector<Skeleton>> hypotheses;
+  std::vector<std::vector<double>> observation_costs;
+  for (int f = 0; f < 8; ++f) {
+    const double t = f / 30.0;
+    // Sensor 1 is 0.1 m off, then 0.02 m off from frame 4: the choice changes over time.
+    const std::vector<SensorInput> inputs = twoSensorFrame(t, {0.0, f < 4 ? 0.1 : 0.02, 0.0});
+    const FusionOutput output = engine.process(t, inputs);
+    ASSERT_TRUE(output.valid);
+
+    filter.step(f == 0 ? 0.0 : 1.0 / 30.0, {inputs[0].skeleton, inputs[1].skeleton});
+    hypotheses.push_back({inputs[0].skeleton, inputs[1].skeleton, filter.estimate()});
+    std::vector<SensorView> views(2);
+    for (int k = 0; k < 2; ++k) {
+      views[k].camera = inputs[k].camera;
+      views[k].mask_counts.assign(inputs[k].mask);
+    }
+    Silhouette scratch;
+    observation_costs.emplace_back();
+    for (const Skeleton& hypothesis : hypotheses.back()) {
+      observation_costs.back().push_back(observation.cost(hypothesis, views, &scratch));
+    }
+    const int first = std::max(0, f - params.window + 1);
+    double best_cost = std::numeric_limits<double>::infinity();
+    std::vector<int> best_path;
+    std::vector<int> path(f - first + 1, 0);
+    while (true) {
+      double cost = observation_costs[first][path[0]];
+      for (size_t i = 1; i < path.size(); ++i) {
+        cost += dynamics.cost(hypotheses[first + i - 1][path[i - 1]], hypotheses[first + i][path[i]],
+                              1.0 / 30.0) +
+                observation_costs[first + i][path[i]];
+      }
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_path = path;
+      }
+      int i = static_cast<int>(path.size()) - 1;
+      while (i >= 0 && ++path[i] == 3) path[i--] = 0;
+      if (i < 0) break;
+    }
+    const Skeleton& expected = hypotheses[f][best_path.back()];
+    for (int joint = 0; joint < kJointCount; ++joint) {
+      EXPECT_LT((output.skeleton.positions[joint] - expected.positions[joint]).norm(), 1e-9)
+          << "frame " << f << " joint " << jointName(joint);
+    }
+    if (best_path.size() >= 2) {
+      ASSERT_TRUE(output.smoothed_valid);
+      const Skeleton& smoothed = hypotheses[f - 1][best_path[best_path.size() - 2]];
+      EXPECT_LT((output.smoothed.positions[kHead] - smoothed.positions[kHead]).norm(), 1e-9);
+    }
+  }
 }
