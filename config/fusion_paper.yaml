@@ -1,5 +1,5 @@
 # skeleton_fusion: the paper's method with the paper's parameters (Masse et al., RFIA 2014), for
-# comparison (scripts/benchmark_accuracy's "full, paper's parameters" row). config/fusion.yaml
+# comparison (scripts/benchmark_accuracy's "the paper (paper)" row). config/fusion.yaml
 # is the package's default. Parameters of the fusion core (FusionParams in
 # include/skeleton_fusion/core/fusion_engine.h). fusion.launch loads it (params:=FILE), fuse_bag
 # reads it (--params FILE). Units: metres, seconds.
@@ -7,7 +7,7 @@
 # kalman0 | kalman1 | viterbi_only | full (the paper's hypotheses with the package's noise terms,
 # majority start and coasting limit) | full_mirror (full + mirrored sensor skeletons and the
 # labelling cues) | paper (exactly the paper's method, see fusion_method.h). Default: full_mirror.
-method: full
+method: paper
 
 # Viterbi window M (frames) and lag of the smoothed output (frames, 0 <= lag < window).
 window: 10
