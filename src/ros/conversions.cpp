@@ -4,6 +4,9 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -109,23 +112,52 @@ Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg) {
   return transform;
 }
 
+std::string maskCameraMismatch(int mask_width, int mask_height, int camera_width, int camera_height) {
+  // Cross-multiplied: the two aspect ratios differ by more than a pixel of the larger side.
+  const long difference = std::labs(static_cast<long>(mask_width) * camera_height -
+                                    static_cast<long>(mask_height) * camera_width);
+  if (difference <= std::max(camera_width, camera_height)) return "";
+  std::ostringstream text;
+  text.precision(3);
+  text << mask_width << "x" << mask_height << " (aspect ratio "
+       << static_cast<double>(mask_width) / std::max(1, mask_height) << ") against camera_info's "
+       << camera_width << "x" << camera_height << " ("
+       << static_cast<double>(camera_width) / std::max(1, camera_height)
+       << "): a mask must be camera_info's image scaled alike in both directions";
+  return text.str();
+}
+
 core::SensorInput sensorInputFromMessages(const SkeletonArray& skeletons,
                                           const sensor_msgs::Image& user_mask,
                                           const sensor_msgs::CameraInfo& camera_info,
                                           const Eigen::Isometry3d& sensor_to_world,
-                                          uint16_t* user_id) {
+                                          uint16_t* user_id, double max_joint_distance,
+                                          CaptureProblems* problems) {
+  CaptureProblems found;
   core::SensorInput input;
-  const core::CameraIntrinsics intrinsics =
-      intrinsicsFromCameraInfo(camera_info).scaledTo(user_mask.width, user_mask.height);
-  input.camera = core::PinholeCamera(intrinsics, sensor_to_world.inverse());
+  const core::CameraIntrinsics native = intrinsicsFromCameraInfo(camera_info);
+  const std::string mismatch = maskCameraMismatch(static_cast<int>(user_mask.width),
+                                                  static_cast<int>(user_mask.height),
+                                                  native.width, native.height);
+  if (!mismatch.empty()) {
+    found.refused_mask = "user mask of frame '" + user_mask.header.frame_id + "' is " + mismatch;
+  }
+  input.camera = core::PinholeCamera(
+      mismatch.empty() ? native.scaledTo(user_mask.width, user_mask.height) : native,
+      sensor_to_world.inverse());
   // One person for now: the first skeleton NiTE gives.
   if (!skeletons.skeletons.empty()) {
     const Skeleton& person = skeletons.skeletons.front();
+    core::Skeleton in_sensor_frame = fromMsg(person);
+    found.far_joints = core::refuseFarJoints(&in_sensor_frame, max_joint_distance);
     input.has_skeleton = true;
-    input.skeleton = core::transformed(fromMsg(person), sensor_to_world);
+    input.skeleton = core::transformed(in_sensor_frame, sensor_to_world);
     *user_id = person.user_id;
   }
-  if (*user_id != 0) input.mask = maskFromLabelImage(user_mask, static_cast<uint8_t>(*user_id));
+  if (*user_id != 0 && mismatch.empty()) {
+    input.mask = maskFromLabelImage(user_mask, static_cast<uint8_t>(*user_id));
+  }
+  if (problems) *problems = std::move(found);
   return input;
 }
 

@@ -156,3 +156,89 @@ TEST(Conversions, TransformMessageBecomesAnIsometry) {
   const Eigen::Isometry3d transform = sf::fromMsg(msg);
   EXPECT_NEAR((transform * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(1, 1, 0)).norm(), 0.0, 1e-12);
 }
+
+namespace {
+
+// One capture of a 320x240 camera: a skeleton 2 m in front (user 1) and a user map of
+// `mask_width` x `mask_height` full of that user.
+struct Capture {
+  sf::SkeletonArray skeletons;
+  sensor_msgs::Image mask;
+  sensor_msgs::CameraInfo info;
+};
+
+Capture capture(uint32_t mask_width, uint32_t mask_height) {
+  Capture c;
+  c.info.header.frame_id = "xtion3_depth_optical_frame";
+  c.info.width = 320;
+  c.info.height = 240;
+  c.info.K = {285.0, 0.0, 159.5, 0.0, 285.0, 119.5, 0.0, 0.0, 1.0};
+  c.mask.header.frame_id = "xtion3_depth_optical_frame";
+  c.mask.encoding = "mono8";
+  c.mask.width = mask_width;
+  c.mask.height = mask_height;
+  c.mask.step = mask_width;
+  c.mask.data.assign(static_cast<size_t>(mask_width) * mask_height, 1);
+  sf::Skeleton person;
+  person.user_id = 1;
+  for (int joint = 0; joint < sf::core::kJointCount; ++joint) {
+    person.positions[joint].x = 0.05 * joint;
+    person.positions[joint].z = 2.0;
+    person.confidences[joint] = 1.0f;
+  }
+  c.skeletons.skeletons.push_back(person);
+  return c;
+}
+
+}  // namespace
+
+TEST(Conversions, MaskOfAnotherAspectRatioIsLeftOutAndTheCameraKeepsItsSize) {
+  Capture c = capture(100, 240);
+  uint16_t user = 0;
+  sf::CaptureProblems problems;
+  const sf::core::SensorInput input = sf::sensorInputFromMessages(
+      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), &user, 10.0, &problems);
+  EXPECT_TRUE(input.mask.empty());
+  EXPECT_TRUE(input.has_skeleton);
+  EXPECT_EQ(input.camera.intrinsics().width, 320);
+  EXPECT_EQ(input.camera.intrinsics().height, 240);
+  EXPECT_DOUBLE_EQ(input.camera.intrinsics().fx, 285.0);
+  EXPECT_NE(problems.refused_mask.find("100x240"), std::string::npos) << problems.refused_mask;
+  EXPECT_NE(problems.refused_mask.find("320x240"), std::string::npos) << problems.refused_mask;
+  EXPECT_NE(problems.refused_mask.find("xtion3_depth_optical_frame"), std::string::npos);
+
+  // Scaled alike in both directions: used, the camera scaled to it (fx 285 / 2).
+  c = capture(160, 120);
+  const sf::core::SensorInput half = sf::sensorInputFromMessages(
+      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), &user, 10.0, &problems);
+  EXPECT_TRUE(problems.refused_mask.empty()) << problems.refused_mask;
+  EXPECT_EQ(half.mask.width, 160);
+  EXPECT_EQ(half.mask.area(), 160 * 120);
+  EXPECT_DOUBLE_EQ(half.camera.intrinsics().fx, 142.5);
+  // Within a pixel of it (640x480 -> 213x160): used.
+  EXPECT_TRUE(sf::maskCameraMismatch(213, 160, 640, 480).empty());
+  EXPECT_FALSE(sf::maskCameraMismatch(213, 150, 640, 480).empty());
+}
+
+TEST(Conversions, JointsFarFromTheSensorAreRemovedAndListed) {
+  Capture c = capture(320, 240);
+  c.skeletons.skeletons[0].positions[sf::Skeleton::LEFT_HAND].z = 1e30;
+  c.skeletons.skeletons[0].positions[sf::Skeleton::HEAD].x = 1e6;
+  Eigen::Isometry3d to_world = Eigen::Isometry3d::Identity();
+  to_world.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
+  uint16_t user = 0;
+  sf::CaptureProblems problems;
+  const sf::core::SensorInput input =
+      sf::sensorInputFromMessages(c.skeletons, c.mask, c.info, to_world, &user, 10.0, &problems);
+  ASSERT_EQ(problems.far_joints.size(), 2u);
+  EXPECT_EQ(problems.far_joints[0].joint, sf::core::kHead);
+  EXPECT_NEAR(problems.far_joints[0].distance, std::hypot(1e6, 2.0), 1e-6);
+  EXPECT_EQ(problems.far_joints[1].joint, sf::core::kLeftHand);
+  EXPECT_NEAR(problems.far_joints[1].distance / 1e30, 1.0, 1e-12);
+  EXPECT_FALSE(input.skeleton.isValid(sf::core::kHead));
+  EXPECT_FALSE(input.skeleton.isValid(sf::core::kLeftHand));
+  EXPECT_EQ(input.skeleton.validJointCount(), sf::core::kJointCount - 2);
+  // The others moved to the world frame: the torso 2 m ahead of the sensor at (1, 2, 3).
+  EXPECT_NEAR((input.skeleton.positions[sf::core::kTorso] - Eigen::Vector3d(1.1, 2.0, 5.0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(user, 1);
+}

@@ -8,12 +8,16 @@
 
 #include <opencv2/core.hpp>
 
+#include <string>
+#include <vector>
+
 #include <Eigen/Geometry>
 
 #include "skeleton_fusion/Skeleton.h"
 #include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/core/fusion_engine.h"
 #include "skeleton_fusion/core/binary_mask.h"
+#include "skeleton_fusion/core/input_plausibility.h"
 #include "skeleton_fusion/core/pinhole_camera.h"
 #include "skeleton_fusion/core/skeleton_model.h"
 
@@ -38,15 +42,31 @@ sensor_msgs::Image rgbImageToMsg(const cv::Mat& rgb, const std_msgs::Header& hea
 
 Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg);
 
+// What sensorInputFromMessages refused of a capture, without refusing the capture.
+struct CaptureProblems {
+  std::vector<core::FarJoint> far_joints;  // removed from the skeleton
+  std::string refused_mask;                // why the mask was left out; empty: it was not
+};
+
 // One sensor's capture (its three messages of one stamp) as the fusion core takes it: the
 // first person's skeleton moved to the world frame, that person's pixels of the user map, the
 // camera (intrinsics from camera_info scaled to the mask, pose from sensor_to_world).
 // `user_id` carries the person's label from capture to capture, for the frames in which NiTE
-// has a mask but no skeleton. Throws std::invalid_argument naming the bad message.
+// has a mask but no skeleton. Joints farther than max_joint_distance from the sensor are
+// removed (core/input_plausibility.h); a mask whose aspect ratio is not camera_info's (see
+// maskCameraMismatch) is left out, the camera keeping camera_info's size; both are told in
+// `problems` when given. Throws std::invalid_argument naming the bad message and its values
+// when camera_info is unusable or the mask is not a label image.
 core::SensorInput sensorInputFromMessages(const SkeletonArray& skeletons,
                                           const sensor_msgs::Image& user_mask,
                                           const sensor_msgs::CameraInfo& camera_info,
                                           const Eigen::Isometry3d& sensor_to_world,
-                                          uint16_t* user_id);
+                                          uint16_t* user_id, double max_joint_distance,
+                                          CaptureProblems* problems = nullptr);
+
+// Empty when a mask of mask_width x mask_height can be camera_info's image scaled alike in
+// both directions (within a pixel: 320x240 -> 160x120, 640x480 -> 213x160), else why not,
+// naming both sizes and aspect ratios (100x240 against 320x240).
+std::string maskCameraMismatch(int mask_width, int mask_height, int camera_width, int camera_height);
 
 }  // namespace skeleton_fusion
