@@ -66,6 +66,8 @@ add_library(skeleton_fusion_core
   src/core/person_fusion.cpp
   src/core/debug_overlay.cpp
   src/core/recent_samples.cpp
+  src/core/flood_guard.cpp
+  src/core/input_plausibility.cpp
   src/core/joint_frames.cpp)
 target_link_libraries(skeleton_fusion_core ${OpenCV_LIBS})
 
@@ -217,7 +219,7 @@ if(CATKIN_ENABLE_TESTING)
       test_observation_model test_dynamic_model test_joint_kalman_filter
       test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
       test_frame_grouper test_person_fusion test_debug_overlay test_recent_samples
-      test_joint_frames)
+      test_joint_frames test_flood_guard test_input_plausibility)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_test_support gtest_main)
   endforeach()
@@ -325,6 +327,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_sensor_loss test/ros/fusion_sensor_loss.test test/ros/test_sensor_loss.cpp)
   target_link_libraries(test_sensor_loss skeleton_fusion_ros_common ${catkin_LIBRARIES} gtest)
 
+  # The fusion nodelet of fusion.launch under load and a flood: about 40 s.
+  find_package(bond REQUIRED)
+  add_rostest_gtest(test_fusion_under_load test/ros/fusion_under_load.test
+    test/ros/test_fusion_under_load.cpp)
+  target_link_libraries(test_fusion_under_load ${catkin_LIBRARIES} gtest)
+  target_include_directories(test_fusion_under_load SYSTEM PRIVATE ${bond_INCLUDE_DIRS})
+  add_dependencies(test_fusion_under_load ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(test_two_rigs test/ros/two_rigs.test test/ros/test_two_rigs.cpp)
   target_link_libraries(test_two_rigs skeleton_fusion_ros_common ${catkin_LIBRARIES} gtest)
   add_rostest_gtest(test_bad_configuration test/ros/bad_configuration.test

@@ -233,9 +233,22 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
           try {
             const geometry_msgs::TransformStamped to_world = transforms.lookupTransform(
                 options.world_frame, capture->skeletons->header.frame_id, stamp);
-            core::SensorInput input =
-                sensorInputFromMessages(*capture->skeletons, *capture->mask, *capture->info,
-                                        fromMsg(to_world.transform), &user_ids[sensor]);
+            CaptureProblems problems;
+            core::SensorInput input = sensorInputFromMessages(
+                *capture->skeletons, *capture->mask, *capture->info, fromMsg(to_world.transform),
+                &user_ids[sensor], options.max_joint_distance, &problems);
+            input.name = summary.sensors[sensor];
+            const std::string where = input.name + " at " + std::to_string(stamp.toSec()) + " s: ";
+            if (!problems.far_joints.empty()) {
+              if (summary.far_joints == 0) {
+                summary.first_far_joint = where + core::describeFarJoints(problems.far_joints, options.max_joint_distance);
+              }
+              summary.far_joints += static_cast<long>(problems.far_joints.size());
+            }
+            if (!problems.refused_mask.empty()) {
+              if (summary.refused_masks == 0) summary.first_refused_mask = where + problems.refused_mask;
+              ++summary.refused_masks;
+            }
             grouper.add(sensor, stamp.toSec(), std::move(input), message.getTime().toSec());
           } catch (const tf2::TransformException&) {
             ++summary.no_transform;
@@ -284,12 +297,17 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
       ++summary.groups;
       const double stamp = item.group.stamp;
       const std::vector<core::SensorInput> inputs = core::sensorInputsOf(std::move(item.group), sensor_count);
+      const std::vector<Eigen::Vector3d> positions = core::observingSensorPositions(inputs);
       for (size_t m = 0; m < methods.size(); ++m) {
         SkeletonArray fused;
         fused.header.stamp = ros::Time(stamp);
         fused.header.frame_id = options.world_frame;
         for (const core::PersonEstimate& estimate : methods[m].fusion->process(stamp, inputs)) {
-          if (estimate.output.valid) fused.skeletons.push_back(toMsg(estimate.output.skeleton, estimate.track_id));
+          if (!estimate.output.valid) continue;
+          core::Skeleton skeleton = estimate.output.skeleton;
+          summary.withheld_joints += static_cast<long>(
+              core::withholdImplausibleJoints(&skeleton, positions, options.max_joint_distance).size());
+          if (skeleton.validJointCount() > 0) fused.skeletons.push_back(toMsg(skeleton, estimate.track_id));
         }
         // An empty array says "nobody fused at this instant": the evaluation counts it a miss.
         output.write(methods[m].topic, fused.header.stamp, fused);

@@ -111,6 +111,7 @@ bool RigSimulator::next(SensorCapture* capture) {
 core::SensorInput toSensorInput(const SensorCapture& capture, const SensorConfig& sensor) {
   core::SensorInput input;
   input.camera = sensor.camera();
+  input.name = sensor.name;  // the engine names the sensor in its messages
   input.has_skeleton = capture.nite.tracked;
   if (input.has_skeleton) {
     input.skeleton =

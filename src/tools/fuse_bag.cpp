@@ -1,7 +1,7 @@
 // fuse_bag: the fusion of a bag, offline and deterministic, as fast as the machine can.
 //   rosrun skeleton_fusion fuse_bag --input IN.bag --output OUT.bag [--params FILE]
 //        [--methods full,viterbi_only,kalman0] [--sensors xtion1,xtion2] [--world-frame world]
-//        [--sync-window S] [--max-wait S]
+//        [--sync-window S] [--max-wait S] [--max-joint-distance M]
 // `--name VALUE` or `--name=VALUE`; --help lists every option with its default (--params: the
 // package's config/fusion.yaml, and its method) and bounds. A bad command line exits 2 with one
 // line on stderr; a failure of the fusion 1, e.g. a sensor the bag does not have (the message
@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
   command_line.number("max-wait", &options.grouping.max_wait, "S",
                       tools::Bounds::closed(0.0, 10.0, "s"),
                       "bag time a group waits for missing sensors");
+  command_line.number("max-joint-distance", &options.max_joint_distance, "M",
+                      tools::Bounds::aboveZero(1000.0, "m"),
+                      "a sensor's joint farther than this from it is refused (no depth sensor "
+                      "sees that far)");
   if (const auto status = command_line.parse(argc, argv)) return *status;
 
   try {
@@ -65,11 +69,23 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr,
                  "fuse_bag: %s: %zu sensors, %ld captures, %ld groups, %ld fused skeletons; "
-                 "%ld unpaired messages, %ld captures without transform, %ld refused; "
-                 "%.1f s of bag in %.2f s (%.0fx real time)\n",
+                 "%ld unpaired messages, %ld captures without transform, %ld refused, "
+                 "%ld joints farther than %g m refused, %ld masks of another aspect ratio left "
+                 "out; %.1f s of bag in %.2f s (%.0fx real time)\n",
                  options.output.c_str(), summary.sensors.size(), summary.captures, summary.groups,
                  summary.fused, summary.unpaired, summary.no_transform, summary.bad_captures,
+                 summary.far_joints, options.max_joint_distance, summary.refused_masks,
                  summary.bag_seconds, seconds, summary.bag_seconds / std::max(1e-9, seconds));
+    if (!summary.first_far_joint.empty()) {
+      std::fprintf(stderr, "fuse_bag: first joint refused: %s\n", summary.first_far_joint.c_str());
+    }
+    if (!summary.first_refused_mask.empty()) {
+      std::fprintf(stderr, "fuse_bag: first mask left out: %s\n", summary.first_refused_mask.c_str());
+    }
+    if (summary.withheld_joints > 0) {
+      std::fprintf(stderr, "fuse_bag: %ld fused joints withheld by the last check\n",
+                   summary.withheld_joints);
+    }
   } catch (const std::exception& error) {
     std::cerr << "fuse_bag: " << error.what() << "\n";
     return 1;

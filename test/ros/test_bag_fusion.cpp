@@ -2,7 +2,13 @@
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_msgs/TFMessage.h>
 
+#include <Eigen/Core>
+
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <deque>
@@ -141,4 +147,105 @@ TEST(BagFusion, ASensorThatIsNotInTheBagIsRefusedWithTheBagsSensors) {
   EXPECT_EQ(summary.sensors, std::vector<std::string>{"xtion2"});
   EXPECT_GE(summary.captures, 180);  // 6 s at 30 Hz
   EXPECT_GT(summary.fused, 0);
+}
+
+namespace {
+
+// The simulated bag with garbage in it: xtion3's left hand at 1e30 m and head at 1e6 m in
+// captures 60..89, and from capture 120 to 149 only xtion3 sees the person (xtion1 and xtion2
+// give empty skeleton arrays), its joints as absurd from 135 on, so that it regains the person
+// first after a loss (when, before, its 1e30 m hand was published); xtion2's masks 100x240
+// against its 320x240 camera_info in captures 30..39. Returns how many absurd joints it wrote.
+long writeBagWithGarbage(const std::string& path) {
+  rosbag::Bag input(simulatedBag(), rosbag::bagmode::Read);
+  rosbag::Bag output(path, rosbag::bagmode::Write);
+  std::map<std::string, long> captures;  // skeleton arrays seen per topic
+  long absurd = 0;
+  for (const rosbag::MessageInstance& message : rosbag::View(input)) {
+    const std::string& topic = message.getTopic();
+    if (auto skeletons = message.instantiate<sf::SkeletonArray>()) {
+      const long k = captures[topic]++;
+      sf::SkeletonArray changed = *skeletons;
+      const bool lost = k >= 120 && k < 150;
+      if ((topic == "/xtion1/skeletons" || topic == "/xtion2/skeletons") && lost) changed.skeletons.clear();
+      if (topic == "/xtion3/skeletons" && ((k >= 60 && k < 90) || (k >= 135 && k < 150)) &&
+          !changed.skeletons.empty()) {
+        changed.skeletons[0].positions[sf::Skeleton::LEFT_HAND].z = 1e30;
+        changed.skeletons[0].positions[sf::Skeleton::HEAD].x = 1e6;
+        absurd += (changed.skeletons[0].confidences[sf::Skeleton::LEFT_HAND] > 0.0f) +
+                  (changed.skeletons[0].confidences[sf::Skeleton::HEAD] > 0.0f);
+      }
+      output.write(topic, message.getTime(), changed);
+    } else if (auto image = message.instantiate<sensor_msgs::Image>()) {
+      const long k = captures["/xtion2/skeletons"];  // its skeletons come first in each capture
+      sensor_msgs::Image changed = *image;
+      if (topic == "/xtion2/user_mask" && k >= 30 && k < 40) {
+        changed.width = 100;
+        changed.step = 100;
+        changed.data.resize(100 * changed.height);
+      }
+      output.write(topic, message.getTime(), changed);
+    } else if (auto info = message.instantiate<sensor_msgs::CameraInfo>()) {
+      output.write(topic, message.getTime(), *info);
+    } else if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
+      output.write(topic, message.getTime(), *tf, sf::latchedTfStaticHeader());
+    }
+  }
+  return absurd;
+}
+
+// The sensors' positions in the world, from the bag's /tf_static.
+std::vector<Eigen::Vector3d> sensorPositions(const std::string& path) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  std::vector<Eigen::Vector3d> positions;
+  for (const rosbag::MessageInstance& message : rosbag::View(bag, rosbag::TopicQuery("/tf_static"))) {
+    const tf2_msgs::TFMessage::ConstPtr tf = message.instantiate<tf2_msgs::TFMessage>();
+    for (const auto& transform : tf->transforms) {
+      if (transform.child_frame_id.find("depth_optical_frame") == std::string::npos) continue;
+      positions.emplace_back(transform.transform.translation.x, transform.transform.translation.y,
+                             transform.transform.translation.z);
+    }
+  }
+  return positions;
+}
+
+}  // namespace
+
+TEST(BagFusion, AbsurdJointsAndMasksOfAnotherAspectRatioAreRefusedNamingTheSensor) {
+  const std::string garbage = testing::TempDir() + "bag_fusion_garbage.bag";
+  const long absurd = writeBagWithGarbage(garbage);
+  ASSERT_GT(absurd, 60);
+  const std::vector<Eigen::Vector3d> sensors = sensorPositions(garbage);
+  ASSERT_EQ(sensors.size(), 3u);
+  sf::BagFusionOptions options = fusionOptions(testing::TempDir() + "bag_fusion_garbage_fused.bag");
+  options.input = garbage;
+  const sf::BagFusionSummary summary = sf::fuseBag(options);
+  EXPECT_EQ(summary.far_joints, absurd);
+  EXPECT_EQ(summary.first_far_joint.rfind("xtion3 at ", 0), 0u) << summary.first_far_joint;
+  EXPECT_NE(summary.first_far_joint.find("head at 1e+06 m"), std::string::npos) << summary.first_far_joint;
+  EXPECT_EQ(summary.refused_masks, 10);
+  EXPECT_EQ(summary.first_refused_mask.rfind("xtion2 at ", 0), 0u) << summary.first_refused_mask;
+  EXPECT_NE(summary.first_refused_mask.find("100x240"), std::string::npos) << summary.first_refused_mask;
+  EXPECT_EQ(summary.bad_captures, 0);
+  EXPECT_EQ(summary.withheld_joints, 0);  // refused at the input: the last check had nothing to do
+
+  // No fused joint of any method farther than 10 m from every sensor.
+  long joints = 0;
+  for (const auto& topic : skeletonTopics(options.output)) {
+    if (topic.first.rfind("/fusion/", 0) != 0) continue;
+    for (const auto& array : topic.second) {
+      for (const auto& skeleton : array->skeletons) {
+        for (int joint = 0; joint < sf::core::kJointCount; ++joint) {
+          if (!(skeleton.confidences[joint] > 0.0f)) continue;
+          const Eigen::Vector3d position(skeleton.positions[joint].x, skeleton.positions[joint].y,
+                                         skeleton.positions[joint].z);
+          double nearest = INFINITY;
+          for (const Eigen::Vector3d& sensor : sensors) nearest = std::min(nearest, (position - sensor).norm());
+          ASSERT_LE(nearest, 10.0) << topic.first << " at " << array->header.stamp << ", joint " << joint;
+          ++joints;
+        }
+      }
+    }
+  }
+  EXPECT_GT(joints, 3 * 15 * 150);
 }

@@ -12,6 +12,7 @@
 
 #include "skeleton_fusion/core/frame_grouper.h"
 #include "skeleton_fusion/core/fusion_engine.h"
+#include "skeleton_fusion/core/input_plausibility.h"
 
 namespace skeleton_fusion {
 
@@ -23,6 +24,7 @@ struct BagFusionOptions {
   core::FusionParams params;                // the main method's; extra methods share the rest
   std::vector<std::string> extra_methods;   // e.g. kalman0, viterbi_only
   core::FrameGrouperParams grouping;
+  double max_joint_distance = core::kDefaultMaxJointDistance;  // m; farther joints are refused
 };
 
 struct BagFusionSummary {
@@ -31,6 +33,11 @@ struct BagFusionSummary {
   long unpaired = 0;         // messages whose partners never came
   long no_transform = 0;     // captures without a transform to the world frame
   long bad_captures = 0;     // captures refused (bad encoding, camera_info with zeros)
+  long far_joints = 0;       // joints refused: farther than max_joint_distance from their sensor
+  long refused_masks = 0;    // masks left out: not camera_info's aspect ratio
+  long withheld_joints = 0;  // fused joints withheld by the last check (none, unless a bug)
+  std::string first_far_joint;     // the first of each, naming the sensor, stamp and value
+  std::string first_refused_mask;
   long groups = 0;
   long fused = 0;            // groups with a fused skeleton for the main method (the others
                              // are written as empty arrays)
