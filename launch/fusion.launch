@@ -16,14 +16,33 @@
   <arg name="gone_after" default="1.0" doc="s: a sensor silent this long is no longer waited for (it rejoins with its next capture)"/>
   <arg name="publish_sensor_markers" default="true" doc="draw each sensor's raw skeleton in fusion/markers"/>
   <arg name="manager" default="" doc="nodelet manager to load into, by a name relative to this namespace; empty: a manager of its own"/>
+  <arg name="max_capture_rate" default="150" doc="Hz; a sensor sending more than three messages per capture at this rate (a flood) is not listened to for 2 s at a time; 0: never"/>
+  <arg name="max_joint_distance" default="10.0" doc="m; a sensor's joint farther than this from it is refused"/>
+  <arg name="bond" default="true" doc="bond the loader to the manager (each notices the other's end); false: --no-bond, see below"/>
+  <arg name="respawn" default="false" doc="restart the loader (which loads the nodelet again) if it ends; a safety net only, see below"/>
 
   <arg name="own_manager" value="$(eval manager == '')"/>
   <arg name="manager_name" value="$(eval 'fusion_manager' if manager == '' else manager)"/>
   <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="fusion_manager"
         args="manager" output="screen"/>
 
-  <node pkg="nodelet" type="nodelet" name="fusion" output="screen"
-        args="load skeleton_fusion/FusionNodelet $(arg manager_name)">
+  <!-- The bond between this loader and the manager: each side sends a heartbeat a second, and
+       one that hears none for 4 s (bondcpp's fixed timeout: nodelet 1.10 lets a launch file set
+       neither it nor the period; /bond_disable_heartbeat_timeout would switch it off for every
+       bond of the ROS graph, so it is not set here) unloads the nodelet or ends the loader,
+       "Bond broken, exiting". A sensor flooding its topics on a busy machine did that: roscpp
+       reads all of a process's connections on one thread, which drains a flooded connection
+       before it serves any other, so the manager did not read the loader's heartbeats for over
+       4 s. The fusion now stops listening to a flooding sensor (max_capture_rate), and the bond
+       holds (test/ros/fusion_under_load.test). bond:=false (the loader's no-bond option) is for a
+       machine so overloaded that its manager cannot read for 4 s even so: the nodelet is then
+       unloaded through the manager's unload service when the loader stops (roslaunch's SIGINT),
+       but stays loaded if the loader is killed outright, and is not loaded again when the
+       manager restarts. respawn:=true restarts the loader whenever it ends, broken bond or not;
+       the break is still logged, so it does not hide one. -->
+  <arg name="no_bond" value="$(eval '' if bond else '--no-bond')"/>
+  <node pkg="nodelet" type="nodelet" name="fusion" output="screen" respawn="$(arg respawn)"
+        args="load skeleton_fusion/FusionNodelet $(arg manager_name) $(arg no_bond)">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam param="sensors" subst_value="true">$(arg sensors)</rosparam>
     <param name="world_frame" value="$(arg frame_prefix)$(arg world_frame)"/>
@@ -32,5 +51,7 @@
     <param name="max_wait" value="$(arg max_wait)"/>
     <param name="gone_after" value="$(arg gone_after)"/>
     <param name="publish_sensor_markers" value="$(arg publish_sensor_markers)"/>
+    <param name="max_capture_rate" value="$(arg max_capture_rate)"/>
+    <param name="max_joint_distance" value="$(arg max_joint_distance)"/>
   </node>
 </launch>

@@ -33,6 +33,7 @@ constexpr double kSideOnCosine = 0.5;
 
 std::string describe(double value) {
   std::ostringstream text;
+  text.precision(12);  // a stamp to the millisecond (1797362652.83), not 1.79736e+09
   text << value;
   return text.str();
 }

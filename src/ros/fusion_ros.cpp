@@ -67,9 +67,22 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   grouping.max_wait = numberParam(pnh_, "max_wait", grouping.max_wait);
   grouping.gone_after = numberParam(pnh_, "gone_after", grouping.gone_after);
   debug_image_width_ = integerParam(pnh_, "debug_image_width", 160, 16, 640);
+  core::FloodGuardParams flooding;
+  const double max_capture_rate = numberParam(pnh_, "max_capture_rate", 150.0);
+  flooding.max_rate = 3.0 * max_capture_rate;  // a capture is three messages
+  max_joint_distance_ = numberParam(pnh_, "max_joint_distance", core::kDefaultMaxJointDistance);
+  if (!(max_capture_rate >= 0.0)) {
+    throw std::invalid_argument("~max_capture_rate " + std::to_string(max_capture_rate) +
+                                " Hz must not be negative (0: never unsubscribe a sensor)");
+  }
+  if (!(max_joint_distance_ > 0.0)) {
+    throw std::invalid_argument("~max_joint_distance " + std::to_string(max_joint_distance_) +
+                                " m must be positive");
+  }
   const core::FusionParams params = loadFusionParams(pnh_);
   grouper_ = std::make_unique<core::FrameGrouper<SensorFrame>>(
       static_cast<int>(sensor_names_.size()), grouping);
+  flood_guard_ = std::make_unique<core::FloodGuard>(static_cast<int>(sensor_names_.size()), flooding);
   fusion_ = std::make_unique<core::PersonFusion>(params);
   requested_params_ = params;
 
@@ -106,6 +119,10 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   diagnostics_timer_ = nh_.createTimer(ros::Duration(0.5), [this](const ros::TimerEvent&) {
     diagnostics_.update();
   });
+  // On the subscriptions' own queue, so that (un)subscribing never races their callbacks.
+  flood_timer_ = nh_.createWallTimer(ros::WallDuration(0.25), [this](const ros::WallTimerEvent&) {
+    checkFloods();
+  });
 
   // Start from the loaded parameters, not from the .cfg's defaults.
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<FusionConfig>>(reconfigure_mutex_, pnh_);
@@ -121,6 +138,7 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
 
 FusionRos::~FusionRos() {
   // Unsubscribe first, so that no capture reaches the grouper while the worker stops.
+  flood_timer_.stop();
   subscriptions_.clear();
   diagnostics_timer_.stop();
   reconfigure_.reset();
@@ -132,6 +150,36 @@ FusionRos::~FusionRos() {
 void FusionRos::onMessage(int sensor) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++counters_[sensor].messages;
+  flood_guard_->count(sensor);
+}
+
+void FusionRos::checkFloods() {
+  core::FloodGuard::Decisions decisions;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    decisions = flood_guard_->check(ros::WallTime::now().toSec());
+    for (const core::FloodGuard::Stop& stop : decisions.stop) {
+      counters_[stop.sensor].last_problem =
+          "flooding: " + std::to_string(static_cast<long>(stop.rate)) + " messages/s";
+    }
+  }
+  const core::FloodGuardParams& params = flood_guard_->params();
+  for (const core::FloodGuard::Stop& stop : decisions.stop) {
+    SensorSubscription& sub = subscriptions_[stop.sensor];
+    ROS_WARN_THROTTLE_NAMED(10.0, name_, "%s: sensor %s floods: %.0f messages/s, over %.0f (three per capture "
+                   "at max_capture_rate %.0f Hz); not listened to for %.1f s", name_.c_str(),
+                   sub.name.c_str(), stop.rate, params.max_rate, params.max_rate / 3.0, params.pause);
+    sub.skeletons->unsubscribe();
+    sub.mask->unsubscribe();
+    sub.info->unsubscribe();
+  }
+  for (int sensor : decisions.resume) {
+    SensorSubscription& sub = subscriptions_[sensor];
+    ROS_INFO_THROTTLE_NAMED(10.0, name_, "%s: sensor %s: listening again after its flood", name_.c_str(), sub.name.c_str());
+    sub.skeletons->subscribe();
+    sub.mask->subscribe();
+    sub.info->subscribe();
+  }
 }
 
 void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
@@ -142,11 +190,12 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
   SensorFrame frame;
   std::string problem;
   bool no_transform = false;
+  CaptureProblems problems;
   try {
     geometry_msgs::TransformStamped to_world =
         tf_buffer_.lookupTransform(world_frame_, skeletons->header.frame_id, stamp);
     frame = sensorInputFromMessages(*skeletons, *mask, *info, fromMsg(to_world.transform),
-                                    &sub.last_user_id);
+                                    &sub.last_user_id, max_joint_distance_, &problems);
     frame.name = sub.name;
   } catch (const tf2::TransformException& error) {
     ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s: no transform from %s to %s at %.3f (%s); "
@@ -160,6 +209,17 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
                             sub.name.c_str(), error.what());
     problem = error.what();
   }
+  if (!problems.far_joints.empty()) {
+    ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s: joints refused at %.3f: %s", name_.c_str(),
+                            sub.name.c_str(), stamp.toSec(),
+                            core::describeFarJoints(problems.far_joints, max_joint_distance_).c_str());
+  }
+  if (!problems.refused_mask.empty()) {
+    ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s: %s; the mask is left out", name_.c_str(),
+                            sub.name.c_str(), problems.refused_mask.c_str());
+  }
+  double newest = 0.0;  // of any sensor, before this capture
+  long resets = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     SensorCounters& counters = counters_[sensor];
@@ -169,8 +229,21 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
       counters.last_problem = problem;
       return;
     }
+    counters.far_joints += static_cast<long>(problems.far_joints.size());
+    if (!problems.refused_mask.empty()) {
+      ++counters.refused_masks;
+      counters.last_problem = problems.refused_mask;
+    }
+    for (const SensorCounters& other : counters_) newest = std::max(newest, other.last_stamp);
     counters.last_stamp = stamp.toSec();
+    resets = grouper_->stats().resets;
     grouper_->add(sensor, stamp.toSec(), std::move(frame), ros::WallTime::now().toSec());
+    resets = grouper_->stats().resets - resets;
+  }
+  if (resets > 0) {
+    ROS_WARN_NAMED(name_, "%s: sensor %s: capture stamp %.3f is %.3f s older than the newest "
+                   "capture (%.3f); the grouping starts afresh (a bag looping, a clock set back)",
+                   name_.c_str(), sub.name.c_str(), stamp.toSec(), newest - stamp.toSec(), newest);
   }
   wake_.notify_one();
 }
@@ -227,6 +300,13 @@ void FusionRos::fuse(Group&& group) {
   const std::vector<core::SensorInput> inputs =
       core::sensorInputsOf(std::move(group), static_cast<int>(sensor_names_.size()));
   const std::vector<core::PersonEstimate> estimates = fusion_->process(stamp, inputs);
+  const std::vector<Eigen::Vector3d> observing = core::observingSensorPositions(inputs);
+  std::string members;  // the sensors of this frame, for the engine's messages about it
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    if (!inputs[k].camera.intrinsics().validationError().empty()) continue;  // absent
+    members += (members.empty() ? "" : ", ") + sensor_names_[k];
+  }
+  long withheld = 0;
   std_msgs::Header header;
   header.stamp = ros::Time(stamp);
   header.frame_id = world_frame_;
@@ -237,12 +317,38 @@ void FusionRos::fuse(Group&& group) {
   visualization_msgs::MarkerArray markers;
   const bool want_markers = markers_publisher_.getNumSubscribers() > 0;
   const core::Skeleton* first_fused = nullptr;
+  std::vector<core::FusionOutput> outputs;  // the estimates' outputs after the last check
+  outputs.reserve(estimates.size());
   for (const core::PersonEstimate& estimate : estimates) {
-    const core::FusionOutput& output = estimate.output;
+    outputs.push_back(estimate.output);
+    core::FusionOutput& output = outputs.back();
     for (const std::string& warning : output.warnings) {
-      ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: %s", name_.c_str(), warning.c_str());
+      // The engine names the sensor of a sensor's problem; a frame's problem (its stamp) is
+      // told with the sensors whose captures made the frame.
+      if (warning.rfind("sensor ", 0) == 0) {
+        ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: %s", name_.c_str(), warning.c_str());
+      } else {
+        ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: frame of %s at %.3f: %s", name_.c_str(),
+                                members.c_str(), stamp, warning.c_str());
+      }
     }
     if (!output.valid) continue;
+    // The last check (core/input_plausibility.h): never a joint no sensor of the frame can see.
+    std::vector<core::FarJoint> implausible =
+        core::withholdImplausibleJoints(&output.skeleton, observing, max_joint_distance_);
+    if (output.smoothed_valid) {
+      const std::vector<core::FarJoint> lagged =
+          core::withholdImplausibleJoints(&output.smoothed, observing, max_joint_distance_);
+      implausible.insert(implausible.end(), lagged.begin(), lagged.end());
+      output.smoothed_valid = output.smoothed.validJointCount() > 0;
+    }
+    if (!implausible.empty()) {
+      withheld += static_cast<long>(implausible.size());
+      ROS_ERROR_THROTTLE_NAMED(5.0, name_, "%s: fused joints withheld at %.3f (frame of %s): %s",
+                               name_.c_str(), stamp, members.c_str(),
+                               core::describeFarJoints(implausible, max_joint_distance_).c_str());
+    }
+    if (output.skeleton.validJointCount() == 0) continue;
     if (!first_fused) first_fused = &output.skeleton;
     fused.skeletons.push_back(toMsg(output.skeleton, estimate.track_id));
     if (output.smoothed_valid) {
@@ -292,6 +398,7 @@ void FusionRos::fuse(Group&& group) {
   if (debug_publisher_.getNumSubscribers() > 0) publishDebugImage(inputs, header, first_fused);
 
   std::lock_guard<std::mutex> lock(mutex_);
+  withheld_joints_ += withheld;
   if (!fused.skeletons.empty()) {
     ++published_;
     latencies_.add(ros::WallTime::now().toSec() - last_arrival);
@@ -324,7 +431,10 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   const double age = counters.last_stamp > 0.0 ? now - counters.last_stamp : NAN;
   const long unpaired = counters.messages - 3 * counters.captures;
   const bool gone = grouper_->isGone(sensor, wall_now.toSec());
-  if (counters.captures == 0) {
+  if (flood_guard_->paused(sensor)) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
+                   "flooding: not listened to for a while (" + counters.last_problem + ")");
+  } else if (counters.captures == 0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no capture yet");
   } else if (gone) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "silent: not waited for");
@@ -340,6 +450,10 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
              std::max(0L, unpaired));
   status.add("refused captures (encoding, size, camera_info)", counters.invalid);
   status.add("captures without a transform", counters.no_transform);
+  status.add("joints refused (farther than max_joint_distance)", counters.far_joints);
+  status.add("masks left out (not camera_info's aspect ratio)", counters.refused_masks);
+  status.add("messages per second (last measured)", flood_guard_->lastRate(sensor));
+  status.add("times unsubscribed for flooding", flood_guard_->stops(sensor));
   status.add("last problem", counters.last_problem);
 }
 
@@ -377,6 +491,8 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("NaN or infinite joints ignored", engine.invalid_joints);
   status.add("masks refused (size vs camera_info)", engine.rejected_masks);
   status.add("skeletons behind their camera", engine.rejected_skeletons);
+  status.add("fused joints withheld (farther than max_joint_distance from every sensor)",
+             withheld_joints_);
   status.add("Kalman measurements accepted", engine.gate.accepted);
   status.add("Kalman measurements rejected by the gate", engine.gate.rejected);
   for (int kind = 0; kind < core::kHypothesisKindCount; ++kind) {

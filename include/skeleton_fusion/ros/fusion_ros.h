@@ -2,7 +2,11 @@
 // camera_info of one capture are paired exactly (message_filters); across sensors, captures are
 // grouped by stamp (core/frame_grouper.h, any count of sensors) and each group is fused by the
 // core engine of its person (core/person_fusion.h), on a worker thread of its own so that the
-// nodelet manager's threads never wait for the fusion.
+// nodelet manager's threads never wait for the fusion. A flooding sensor is unsubscribed for a
+// while (core/flood_guard.h): roscpp reads every connection of a process on one network thread,
+// which drains a flooded connection before it serves any other, so that on a busy machine a
+// flood kept the manager from reading the nodelet's bond heartbeats for over bondcpp's 4 s, and
+// the manager unloaded the nodelet (see docs/live_rig.md).
 //
 // Parameters (private namespace; config/fusion.yaml documents the fusion's own):
 //   ~sensors        (string list) sensor namespaces, 1 to 16, each once   [xtion1, xtion2, xtion3]
@@ -13,6 +17,12 @@
 //   ~gone_after     (double) s, a sensor silent this long is not waited for   1.0
 //   ~publish_sensor_markers (bool) each sensor's raw skeleton in fusion/markers   true
 //   ~debug_image_width (int) px, width of each sensor's tile in fusion/debug_image   160
+//   ~max_capture_rate (double) Hz; a sensor sending more than three messages per capture at
+//                   this rate (a flood) is unsubscribed for 2 s at a time, so that its traffic
+//                   cannot starve the process's network thread; 0: never   150
+//   ~max_joint_distance (double) m; a sensor's joint farther than this from it is refused,
+//                   and no fused joint is published farther than this from every sensor that
+//                   saw the person   10
 //   ~method, ~window, ~lag, ~mu, ~sigma, ~sigma_scale, ~dynamic_noise_floor,
 //   ~sensor_jitter_at_2m, ~render_width, ~max_gap, ~max_jump_back, ~kalman_hypothesis,
 //   ~kalman/{reference_step, position_process_noise, velocity_process_noise,
@@ -48,7 +58,9 @@
 
 #include "skeleton_fusion/FusionConfig.h"
 #include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/core/flood_guard.h"
 #include "skeleton_fusion/core/frame_grouper.h"
+#include "skeleton_fusion/core/input_plausibility.h"
 #include "skeleton_fusion/core/person_fusion.h"
 #include "skeleton_fusion/core/recent_samples.h"
 #include "skeleton_fusion/core/silhouette_renderer.h"
@@ -85,6 +97,8 @@ class FusionRos {
     long captures_reported = 0;  // `captures` at the last diagnostics update
     ros::WallTime reported_at;   // when that was
     double last_stamp = 0.0;     // ROS time of the newest capture, 0 before any
+    long far_joints = 0;         // joints refused: farther than max_joint_distance
+    long refused_masks = 0;      // masks left out: not camera_info's aspect ratio
     std::string last_problem;
   };
 
@@ -93,6 +107,7 @@ class FusionRos {
                  const sensor_msgs::Image::ConstPtr& mask,
                  const sensor_msgs::CameraInfo::ConstPtr& info);
   void onReconfigure(FusionConfig& config, uint32_t level);
+  void checkFloods();  // stops listening to flooding sensors, and listens again after the pause
   void work();
   void fuse(Group&& group);  // the group's frames are moved out
   void publishDebugImage(const std::vector<core::SensorInput>& inputs,
@@ -106,6 +121,7 @@ class FusionRos {
   std::string world_frame_, tf_prefix_;
   bool publish_sensor_markers_ = true;
   int debug_image_width_ = 160;
+  double max_joint_distance_ = core::kDefaultMaxJointDistance;
 
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -114,6 +130,7 @@ class FusionRos {
   std::vector<SensorSubscription> subscriptions_;
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;
+  ros::WallTimer flood_timer_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<FusionConfig>> reconfigure_;
 
@@ -125,6 +142,8 @@ class FusionRos {
   core::FusionParams requested_params_;           // the latest accepted by reconfigure
   std::optional<core::FusionParams> new_params_;  // for the worker to apply
   std::vector<SensorCounters> counters_;
+  std::unique_ptr<core::FloodGuard> flood_guard_;
+  long withheld_joints_ = 0;  // fused joints the last check withheld (none, unless a bug)
   core::FusionStats engine_stats_;  // the worker's engine's, copied after each frame
   core::RecentSamples latencies_;   // s, last capture of a group to the fused publish
   long published_ = 0, published_reported_ = 0;
