@@ -5,8 +5,9 @@
 // capture of the flooded sensor (skeletons, user_mask, camera_info, freshly stamped; the left
 // hand at 1e30 m and the head at 1e6 m) at `flood_rate` for `flood_duration` seconds. It
 // asserts that the fused output keeps going (at least `min_rate` in every `window` of the
-// flood, and after it), that no fused joint is farther than `max_joint_distance` from every
-// sensor, that the fusion's diagnostics count the flooded sensor's refused joints, that no
+// flood, and after it), that the flooded sensor fuses again within 8 s of the flood's end, that
+// no fused joint is farther than `max_joint_distance` from every sensor, that the fusion's
+// diagnostics count the flooded sensor's refused joints, that no
 // bond of the manager broke (a broken bond publishes active=false on <manager>/bond, and its
 // loader exits), that the nodelet is still loaded and its loader still runs. It prints the
 // longest gap between two heartbeats of each end of the bond. Private parameters:
@@ -124,14 +125,16 @@ std::vector<Eigen::Vector3d> sensorPositions(const std::string& nodelet) {
   return positions;
 }
 
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 // The value of `key` in the status whose name ends with `suffix`; NaN when there is none.
 double diagnosticValue(const diagnostic_msgs::DiagnosticArray& array, const std::string& suffix,
                        const std::string& key) {
   for (const auto& status : array.status) {
-    if (status.name.size() < suffix.size() ||
-        status.name.compare(status.name.size() - suffix.size(), suffix.size(), suffix) != 0) {
-      continue;
-    }
+    if (!endsWith(status.name, suffix)) continue;
     for (const auto& value : status.values) {
       if (value.key == key) return std::atof(value.value.c_str());
     }
@@ -163,6 +166,7 @@ TEST(FusionUnderLoad, NodeletSurvivesAFloodedSensorOnABusyMachine) {
 
   std::mutex mutex;
   long fused = 0, implausible = 0, broken_bond_messages = 0, fusion_diagnostics = 0;
+  int sensor_level = -1;  // of the flooded sensor's status, -1 before one came
   double refused_joints = NAN;
   std::string broken_bond, implausible_joint;
   std::vector<Eigen::Vector3d> sensors;  // set before the flood
@@ -205,6 +209,9 @@ TEST(FusionUnderLoad, NodeletSurvivesAFloodedSensorOnABusyMachine) {
         const double refused = diagnosticValue(*array, ": sensor " + sensor,
                                                "joints refused (farther than max_joint_distance)");
         std::lock_guard<std::mutex> lock(mutex);
+        for (const auto& status : array->status) {
+          if (endsWith(status.name, ": sensor " + sensor)) sensor_level = status.level;
+        }
         if (!std::isnan(diagnosticValue(*array, ": fusion", "output rate (Hz)"))) ++fusion_diagnostics;
         if (!std::isnan(refused)) refused_joints = refused;
       });
@@ -270,6 +277,19 @@ TEST(FusionUnderLoad, NodeletSurvivesAFloodedSensorOnABusyMachine) {
   }
   flooding = false;
   flood.join();
+  // The flooded sensor is listened to again, and fuses, once its flood is over.
+  const ros::WallTime flood_end = ros::WallTime::now();
+  auto sensorLevel = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return sensor_level;
+  };
+  while (sensorLevel() != diagnostic_msgs::DiagnosticStatus::OK &&
+         ros::WallTime::now() - flood_end < ros::WallDuration(8.0)) {
+    ros::WallDuration(0.1).sleep();
+  }
+  const double rejoined_after = (ros::WallTime::now() - flood_end).toSec();
+  EXPECT_EQ(sensorLevel(), diagnostic_msgs::DiagnosticStatus::OK)
+      << sensor << " does not fuse again within 8 s of the end of its flood";
   const long before = fusedCount();
   ros::WallDuration(2.0).sleep();
   const double after_rate = (fusedCount() - before) / 2.0;
@@ -277,8 +297,9 @@ TEST(FusionUnderLoad, NodeletSurvivesAFloodedSensorOnABusyMachine) {
   std::string rates;
   for (double rate : window_rates) rates += " " + std::to_string(static_cast<int>(std::lround(rate)));
   ROS_INFO("under load: %d busy processes; flood of %.0f Hz asked, %.0f Hz sent; fused output "
-           "per %.0f s window (Hz):%s; after the flood %.0f Hz", load_processes, flood_rate,
-           flooded / (windows * window), window, rates.c_str(), after_rate);
+           "per %.0f s window (Hz):%s; %s fusing again %.1f s after the flood, then %.0f Hz",
+           load_processes, flood_rate, flooded / (windows * window), window, rates.c_str(),
+           sensor.c_str(), rejoined_after, after_rate);
   for (size_t k = 0; k < window_rates.size(); ++k) {
     EXPECT_GE(window_rates[k], min_rate) << "window " << k + 1 << " of the flood";
   }
