@@ -25,6 +25,9 @@
   <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="skeleton_fusion_manager"
         args="manager" output="screen"/>
 
+  <!-- With the bond (bondcpp's 4 s heartbeat timeout): the simulator only sends, so nothing
+       floods the network thread of its manager that carries the heartbeats (see the comment in
+       fusion.launch). -->
   <node pkg="nodelet" type="nodelet" name="simulator" output="screen"
         args="load skeleton_fusion/SimulatorNodelet $(arg manager_name)">
     <param name="rig" value="$(arg rig)"/>
