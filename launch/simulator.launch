@@ -25,8 +25,8 @@
   <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="skeleton_fusion_manager"
         args="manager" output="screen"/>
 
-  <!-- With the bond (bondcpp's 4 s heartbeat timeout): the simulator only sends, so nothing
-       floods the network thread of its manager that carries the heartbeats (see the comment in
+  <!-- With the bond (bondcpp's 4 s heartbeat timeout): the simulator subscribes to nothing, so
+       no other process can flood the network thread of its manager that carries the heartbeats (see the comment in
        fusion.launch). -->
   <node pkg="nodelet" type="nodelet" name="simulator" output="screen"
         args="load skeleton_fusion/SimulatorNodelet $(arg manager_name)">

@@ -28,8 +28,8 @@
   </group>
   <!-- The driver's loader runs in the including namespace, where a manager named relative to
        it is found; the driver's topics are remapped into the sensor's namespace. It keeps the
-       bond (bondcpp's 4 s heartbeat timeout): the driver's manager only sends, so nothing
-       floods the network thread that carries the heartbeats (fusion.launch says why that
+       bond (bondcpp's 4 s heartbeat timeout): the driver's manager subscribes to no sensor's
+       topics, so no other process can flood the network thread that carries the heartbeats (fusion.launch says why that
        matters, docs/live_rig.md has the measurements). -->
   <node if="$(arg local)" pkg="nodelet" type="nodelet" name="$(arg sensor)_driver" output="screen"
         args="load skeleton_fusion/XtionDriverNodelet $(arg manager_path)">
