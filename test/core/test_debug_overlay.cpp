@@ -19,11 +19,6 @@ long countColour(const cv::Mat& image, int x_begin, int x_end, const cv::Vec3b& 
   return count;
 }
 
-Skeleton shifted(Skeleton skeleton, const Eigen::Vector3d& offset) {
-  for (auto& position : skeleton.positions) position += offset;
-  return skeleton;
-}
-
 // A camera of this size (the overlay rescales it to the tile; nothing is rendered without a
 // skeleton).
 PinholeCamera cameraOf(int width, int height) {

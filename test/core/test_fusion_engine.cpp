@@ -10,12 +10,6 @@ using namespace skeleton_fusion::core;
 
 namespace {
 
-Skeleton shifted(const Skeleton& skeleton, const Eigen::Vector3d& offset) {
-  Skeleton result = skeleton;
-  for (auto& position : result.positions) position += offset;
-  return result;
-}
-
 // Two sensors on a ring: masks are the true body; sensor 0 gives the truth, sensor 1 the
 // truth displaced by `offset`.
 std::vector<SensorInput> twoSensorFrame(double t, const Eigen::Vector3d& offset) {

@@ -5,16 +5,6 @@
 
 using namespace skeleton_fusion::core;
 
-namespace {
-
-Skeleton shifted(const Skeleton& skeleton, const Eigen::Vector3d& offset) {
-  Skeleton result = skeleton;
-  for (auto& position : result.positions) position += offset;
-  return result;
-}
-
-}  // namespace
-
 TEST(HypothesisScorer, ObservationCostIsEquationSixAndAMirroredCopyCostsItsOriginal) {
   const std::vector<PinholeCamera> cameras = ringOfCameras(2, 3.0, 160, 120);
   const Skeleton truth = walkingSkeleton(0.4);

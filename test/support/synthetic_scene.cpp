@@ -23,6 +23,12 @@ BodyRadii widened(double scale) {
 }
 }  // namespace
 
+Skeleton shifted(const Skeleton& skeleton, const Eigen::Vector3d& offset) {
+  Skeleton result = skeleton;
+  for (auto& position : result.positions) position += offset;
+  return result;
+}
+
 Skeleton walkingSkeleton(double t) {
   const double angle = kWalkSpeed / kWalkRadius * t;
   const Eigen::Vector3d centre(kWalkRadius * std::cos(angle), kWalkRadius * std::sin(angle), 0.0);

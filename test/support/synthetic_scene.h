@@ -19,6 +19,9 @@ namespace skeleton_fusion::core {
 // the world origin at 0.5 m/s, swinging arms and legs; z is up, the floor is z = 0.
 Skeleton walkingSkeleton(double t);
 
+// The skeleton with every joint moved by `offset`.
+Skeleton shifted(const Skeleton& skeleton, const Eigen::Vector3d& offset);
+
 
 // `count` Xtion-like sensors (58 x 45 degree field of view) on a ring of `radius` metres at
 // 1.2 m height, all looking at the ring's centre, the first on the +x axis.
