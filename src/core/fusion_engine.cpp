@@ -5,16 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "skeleton_fusion/core/number_text.h"
+
 namespace skeleton_fusion::core {
 
 namespace {
 
-std::string describe(double value) {
-  std::ostringstream text;
-  text.precision(12);  // a stamp to the millisecond (1797362652.83), not 1.79736e+09
-  text << value;
-  return text.str();
-}
+// Stamps to the millisecond.
+std::string describe(double value) { return numberText(value, 12); }
 
 }  // namespace
 
@@ -191,6 +189,10 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
     return output;  // nobody has seen the person for a while: no estimate
   }
 
+  // The filter's prediction (with labelling cues only) is the labelling the cues judge and the
+  // filter keeps.
+  const bool filter_started = filter_.estimate().validJointCount() > 0;
+  Skeleton prediction;
   if (spec_.labelling_cues) {
     skeleton_pointers_.clear();
     sensor_positions_.clear();
@@ -198,10 +200,9 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
       skeleton_pointers_.push_back(sensors_[k].has_skeleton ? &sensors_[k].skeleton : nullptr);
       sensor_positions_.push_back(inputs[k].camera.position());
     }
-    const bool started = filter_.estimate().validJointCount() > 0;
-    const Skeleton labelling = started ? filter_.predictAhead(dt) : Skeleton();
-    cues_.findReferences(skeleton_pointers_, sensor_positions_, started ? &labelling : nullptr);
-    stats_.labelling = cues_.counts();
+    if (filter_started) prediction = filter_.predictAhead(dt);
+    cues_.findReferences(skeleton_pointers_, sensor_positions_,
+                         filter_started ? &prediction : nullptr);
   }
 
   // The filter takes the sensor skeletons as they are; the hypotheses are completed.
@@ -223,7 +224,8 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
         sensorJointNoise(sensor.skeleton, inputs[k].camera, params_.sensor_jitter_at_2m);
     sensor.skeleton = completedSkeleton(sensor.skeleton, fallback);
   }
-  if (spec_.filter_order >= 0) stepFilter(dt, inputs);
+  if (spec_.filter_order >= 0) stepFilter(dt, inputs.size(), filter_started, prediction);
+  stats_.labelling = cues_.counts();
 
   if (spec_.trellis) {
     fuseWithTrellis(stamp, inputs, &output);
@@ -240,13 +242,13 @@ FusionOutput FusionEngine::process(double stamp, const std::vector<SensorInput>&
   return output;
 }
 
-void FusionEngine::stepFilter(double dt, const std::vector<SensorInput>& inputs) {
+void FusionEngine::stepFilter(double dt, size_t sensor_count, bool started,
+                              const Skeleton& prediction) {
   // A filter starts from a majority of the frame's sensors, not from whichever came first: its
   // first estimate sets the left/right labelling that full_mirror then keeps, and a lone
   // sensor seeing the person's back would start it swapped for good.
-  const bool started = filter_.estimate().validJointCount() > 0;
   const bool majority_present =
-      !measurements_.empty() && 2 * measurements_.size() >= inputs.size();
+      !measurements_.empty() && 2 * measurements_.size() >= sensor_count;
   const bool has_references = spec_.labelling_cues && !cues_.references().empty();
   if (!started && spec_.majority_start && !majority_present && !has_references) return;
   if (!started && measurements_.empty()) return;
@@ -257,11 +259,10 @@ void FusionEngine::stepFilter(double dt, const std::vector<SensorInput>& inputs)
     // reference when there is one. References that keep contradicting its labelling mirror it.
     Skeleton reference;
     if (started) {
-      reference = filter_.predictAhead(dt);
+      reference = prediction;
       if (cues_.contradicts(reference)) {
         filter_.mirror();
         reference = mirrored(reference);
-        stats_.labelling = cues_.counts();
       }
     } else if (has_references) {
       reference = cues_.references().front();
@@ -270,12 +271,7 @@ void FusionEngine::stepFilter(double dt, const std::vector<SensorInput>& inputs)
       for (size_t m = 0; m < measurements_.size(); ++m) {
         if (labelledLike(measurements_[m], reference)) continue;
         measurements_[m] = mirrored(measurements_[m]);
-        if (spec_.weighted_measurements) {
-          JointNoise& noise = measurement_noise_[m];
-          for (int joint = 0; joint < kJointCount; ++joint) {
-            if (mirroredJoint(joint) > joint) std::swap(noise[joint], noise[mirroredJoint(joint)]);
-          }
-        }
+        if (spec_.weighted_measurements) measurement_noise_[m] = mirroredNoise(measurement_noise_[m]);
       }
     }
   }

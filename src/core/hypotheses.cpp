@@ -14,6 +14,12 @@ const char* hypothesisKindName(HypothesisKind kind) {
   return "unknown";
 }
 
+JointNoise mirroredNoise(const JointNoise& noise) {
+  JointNoise mirrored_noise;
+  for (int joint = 0; joint < kJointCount; ++joint) mirrored_noise[mirroredJoint(joint)] = noise[joint];
+  return mirrored_noise;
+}
+
 Skeleton completedSkeleton(const Skeleton& skeleton, const Skeleton& fallback) {
   Skeleton completed = skeleton;
   for (int joint = 0; joint < kJointCount; ++joint) {
@@ -54,11 +60,8 @@ void buildHypotheses(const std::vector<SensorSkeleton>& sensors, const Skeleton*
     for (int k = 0; k < sensor_count; ++k) {
       const Skeleton* skeleton = sensors[k].skeleton;
       if (skeleton == nullptr || skeleton->validJointCount() == 0) continue;
-      JointNoise noise;
-      for (int joint = 0; joint < kJointCount; ++joint) {
-        noise[mirroredJoint(joint)] = sensors[k].noise[joint];
-      }
-      out->push_back(Hypothesis{HypothesisKind::kMirroredSensor, k, mirrored(*skeleton), noise});
+      out->push_back(Hypothesis{HypothesisKind::kMirroredSensor, k, mirrored(*skeleton),
+                                mirroredNoise(sensors[k].noise)});
     }
   }
   if (options.kalman && kalman != nullptr && kalman->validJointCount() > 0) {

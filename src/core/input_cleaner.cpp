@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "skeleton_fusion/core/number_text.h"
 
 namespace skeleton_fusion::core {
 
 namespace {
-
-std::string describe(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 std::string sizeText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height);
@@ -61,7 +56,7 @@ void InputCleaner::clean(const std::vector<SensorInput>& inputs,
         confidence = 0.0;
         skeleton.positions[joint].setZero();
       } else if (!(confidence >= 0.0 && confidence <= 1.0)) {
-        warnings->push_back(name + "confidence " + describe(confidence) + " of joint " +
+        warnings->push_back(name + "confidence " + numberText(confidence) + " of joint " +
                             jointName(joint) + " is outside 0..1; clamped");
         ++counts_.clamped_confidences;
         confidence = std::isnan(confidence) ? 0.0 : std::min(1.0, std::max(0.0, confidence));
@@ -71,7 +66,7 @@ void InputCleaner::clean(const std::vector<SensorInput>& inputs,
       const double torso_depth = input.camera.toCamera(skeleton.positions[kTorso]).z();
       if (torso_depth <= 0.0) {
         warnings->push_back(name + "skeleton's torso is behind its own camera (depth " +
-                            describe(torso_depth) + " m); the skeleton is ignored");
+                            numberText(torso_depth) + " m); the skeleton is ignored");
         ++counts_.rejected_skeletons;
         sensor.has_skeleton = false;
       }

@@ -105,7 +105,8 @@ class FusionEngine {
   // Joints a sensor did not give are filled from the previous estimate, else from the mean
   // of the others.
   Skeleton fallbackSkeleton() const;
-  void stepFilter(double dt, const std::vector<SensorInput>& inputs);
+  // prediction: the filter's for this step when it has started (computed with labelling cues).
+  void stepFilter(double dt, size_t sensor_count, bool started, const Skeleton& prediction);
   void fuseWithTrellis(double stamp, const std::vector<SensorInput>& inputs, FusionOutput* output);
 
   FusionParams params_;

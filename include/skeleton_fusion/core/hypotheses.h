@@ -43,6 +43,9 @@ constexpr double kFilledJointNoise = 0.10;
 JointNoise sensorJointNoise(const Skeleton& skeleton, const PinholeCamera& camera,
                             double jitter_at_2m);
 
+// The noise of a skeleton's mirrored copy: each joint takes its left/right twin's.
+JointNoise mirroredNoise(const JointNoise& noise);
+
 // Copies `skeleton` and fills its invalid joints from the valid joints of `fallback`.
 Skeleton completedSkeleton(const Skeleton& skeleton, const Skeleton& fallback);
 

@@ -201,14 +201,7 @@ class ViterbiSmoother {
   // The sliding window: the search redone over the stored frames, oldest first.
   void searchWindow() {
     for (int lag = stored_ - 1; lag >= 0; --lag) {
-      Frame& frame = frames_[slotAtLag(lag)];
-      const bool first = lag == stored_ - 1;
-      if (first) {
-        window_cumulative_.clear();
-      } else {
-        window_cumulative_ = cumulative_;
-      }
-      advance(&frame, first ? nullptr : &window_cumulative_);
+      advance(&frames_[slotAtLag(lag)], lag == stored_ - 1 ? nullptr : &cumulative_);
     }
   }
 
@@ -219,7 +212,6 @@ class ViterbiSmoother {
   std::vector<Frame> frames_;  // ring of window + 1 frames
   std::vector<double> cumulative_;
   std::vector<double> next_cumulative_;
-  std::vector<double> window_cumulative_;
 };
 
 }  // namespace skeleton_fusion::core
