@@ -42,6 +42,15 @@ DepthImage emptyDepth() {
   return depth;
 }
 
+// A wall 1 m in front of the sensor over every image row from `first_row` down.
+DepthImage wallBelowRow(int first_row) {
+  DepthImage depth = emptyDepth();
+  for (int y = first_row; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) depth.depth[y * 320 + x] = 1.0f;
+  }
+  return depth;
+}
+
 NiteErrorParams quiet() {
   NiteErrorParams params;
   params.jitter_at_2m = 0.0;
@@ -117,10 +126,7 @@ TEST(NiteErrorModel, HiddenJointSticksToTheNearestVisibleOneWithLowConfidence) {
   const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
   const core::Skeleton truth = standing({0, 0, 0}, 0.0);
   // A wall 1 m in front of the sensor hides everything below the image's middle row.
-  DepthImage depth = emptyDepth();
-  for (int y = 120; y < 240; ++y) {
-    for (int x = 0; x < 320; ++x) depth.depth[y * 320 + x] = 1.0f;
-  }
+  const DepthImage depth = wallBelowRow(120);
   NiteErrorModel model(params, camera, 0.5, 5.0, 1, 1);
   const NiteOutput output = model.observe(0.0, truth, depth);
   ASSERT_TRUE(output.tracked);
@@ -369,10 +375,7 @@ TEST(NiteErrorModel, HiddenLimbsCollapseOntoTheTorsoWithConfidenceOneHalf) {
   const core::Skeleton truth = standing({0, 0, 0}, 0.0);
   // A wall 1 m in front of the sensor hides everything below row 100: the hips (row ~114)
   // and below, not the torso (row ~84).
-  DepthImage depth = emptyDepth();
-  for (int y = 100; y < 240; ++y) {
-    for (int x = 0; x < 320; ++x) depth.depth[y * 320 + x] = 1.0f;
-  }
+  const DepthImage depth = wallBelowRow(100);
   NiteErrorModel model(params, camera, 0.5, 5.0, 1, 1);
   const NiteOutput output = model.observe(0.0, truth, depth);
   ASSERT_FALSE(output.hidden[core::kTorso]);
