@@ -71,7 +71,8 @@ add_library(skeleton_fusion_core
   src/core/recent_samples.cpp
   src/core/flood_guard.cpp
   src/core/input_plausibility.cpp
-  src/core/joint_frames.cpp)
+  src/core/joint_frames.cpp
+  src/core/assignment.cpp)
 target_link_libraries(skeleton_fusion_core ${OpenCV_LIBS})
 
 # --- The fusion's parameters from a YAML file (fuse_bag, fusion_demo): ROS-free, yaml-cpp. ---
@@ -226,7 +227,7 @@ if(CATKIN_ENABLE_TESTING)
       test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
       test_labelling_cues test_hypothesis_scorer
       test_frame_grouper test_person_fusion test_debug_overlay test_recent_samples
-      test_joint_frames test_flood_guard test_input_plausibility)
+      test_joint_frames test_flood_guard test_input_plausibility test_assignment)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_test_support gtest_main)
   endforeach()
