@@ -35,7 +35,7 @@ set(SKELETON_FUSION_NODELETS
   skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet)
 set(SKELETON_FUSION_EXECUTABLES
   fusion_node simulator_node xtion_driver_node rig_tf_node evaluation_node
-  simulate_rig fuse_bag evaluate fusion_demo)
+  simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -72,7 +72,9 @@ add_library(skeleton_fusion_core
   src/core/flood_guard.cpp
   src/core/input_plausibility.cpp
   src/core/joint_frames.cpp
-  src/core/assignment.cpp)
+  src/core/assignment.cpp
+  src/core/person_association.cpp
+  src/core/track_starter.cpp)
 target_link_libraries(skeleton_fusion_core ${OpenCV_LIBS})
 
 # --- The fusion's parameters from a YAML file (fuse_bag, fusion_demo): ROS-free, yaml-cpp. ---
@@ -196,6 +198,9 @@ target_link_libraries(evaluate skeleton_fusion_bag_tools ${Boost_PROGRAM_OPTIONS
 add_executable(fusion_demo src/tools/fusion_demo.cpp)
 target_link_libraries(fusion_demo skeleton_fusion_sim skeleton_fusion_eval
   skeleton_fusion_params_file skeleton_fusion_ros_common ${Boost_PROGRAM_OPTIONS_LIBRARY})
+add_executable(fit_joint_sigmas src/tools/fit_joint_sigmas.cpp)
+target_link_libraries(fit_joint_sigmas skeleton_fusion_sim skeleton_fusion_ros_common
+  ${Boost_PROGRAM_OPTIONS_LIBRARY})
 
 install(TARGETS ${SKELETON_FUSION_LIBRARIES} ${SKELETON_FUSION_NODELETS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -227,7 +232,8 @@ if(CATKIN_ENABLE_TESTING)
       test_skeleton_kalman_filter test_viterbi_smoother test_hypotheses test_fusion_engine
       test_labelling_cues test_hypothesis_scorer
       test_frame_grouper test_person_fusion test_debug_overlay test_recent_samples
-      test_joint_frames test_flood_guard test_input_plausibility test_assignment)
+      test_joint_frames test_flood_guard test_input_plausibility test_assignment
+      test_person_association)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_test_support gtest_main)
   endforeach()

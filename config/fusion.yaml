@@ -80,3 +80,19 @@ relabel_decay: 0.8
 # places hips and knees a few cm off, differently per view) cannot pass for bent knees; 0: on
 # each sensor's skeleton. Default 1.
 knees_of_consensus: 1
+
+# Several people (core/person_fusion.h): each sensor's skeletons are matched to the tracks on
+# the joints whose label cannot swap (head, neck, torso, shoulder and hip centres).
+tracking:
+  # m; mean distance of those joints at most this for a skeleton to join a track, and for
+  # several sensors' skeletons to be one new person. Default 0.4 m.
+  association_gate: 0.4
+  # Sensors that must agree for a new track to start; 0: a majority of the sensors in whose
+  # image and range (0.5-4.5 m) the person stands, at least 1. Default 0.
+  min_sensors_to_start: 0
+  # Successive frames they must agree first. Default 2.
+  start_frames: 2
+  # s; a track with no sensor skeleton for longer ends, and its id is never reused. Default 1.0 s.
+  track_max_coast: 1.0
+  # The most people tracked at once (one fusion engine each). Default 8.
+  max_tracks: 8

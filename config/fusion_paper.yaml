@@ -17,12 +17,15 @@ lag: 5
 mu: 0.1      # default 0.1
 sigma: 0.1   # default 0.1
 
-# Dynamic model (paper eq. 7): per-joint RMS speed per axis (m/s), times sigma_scale, plus the
-# noise of both hypotheses in quadrature (see dynamic_model.h). Order: head, neck, torso,
-# l_shoulder, l_elbow, l_hand, r_shoulder, r_elbow, r_hand, l_hip, l_knee, l_foot, r_hip,
-# r_knee, r_foot.
-joint_speed_sigmas: [0.35, 0.35, 0.35, 0.40, 0.60, 0.90, 0.40, 0.60, 0.90,
-                     0.35, 0.55, 0.80, 0.35, 0.55, 0.80]
+# Dynamic model (paper eq. 7): per-joint RMS speed per axis (m/s), times sigma_scale (the
+# paper method adds no noise terms). Order: head, neck, torso, l_shoulder, l_elbow, l_hand,
+# r_shoulder, r_elbow, r_hand, l_hip, l_knee, l_foot, r_hip, r_knee, r_foot.
+# Fitted on ground truth as the paper does, here on the six CMU clips of ../shared/data
+# (real motion capture, 2446 frames at 30 Hz):
+#   fit_joint_sigmas --motions 01_01.bvh,05_06.bvh,131_01.bvh,131_02.bvh,131_03.bvh,13_29_f1800-4592.bvh
+# (fitting on your own MoCap recordings is better still).
+joint_speed_sigmas: [0.442, 0.427, 0.403, 0.471, 0.615, 0.722, 0.461, 0.659, 0.777,
+                     0.426, 0.572, 0.706, 0.435, 0.690, 0.791]
 sigma_scale: 1.0            # default 1.0
 dynamic_noise_floor: 0.02   # m, least noise of any hypothesis; default 0.02
 sensor_jitter_at_2m: 0.02   # m, per-axis joint noise of a sensor at 2 m, grows with depth^2; default 0.02

@@ -33,9 +33,9 @@ void checkKnownKeys(const YAML::Node& root) {
   for (const core::FusionNumberKey& key : core::fusionNumberKeys()) known.insert(key.key);
   for (const auto& entry : root) {
     const std::string name = entry.first.as<std::string>();
-    if (name == "kalman" && entry.second.IsMap()) {
+    if ((name == "kalman" || name == "tracking") && entry.second.IsMap()) {
       for (const auto& nested : entry.second) {
-        const std::string nested_name = "kalman/" + nested.first.as<std::string>();
+        const std::string nested_name = name + "/" + nested.first.as<std::string>();
         if (!known.count(nested_name)) {
           throw std::invalid_argument(nested_name + " (" + lineOf(nested.first) + ") is not a fusion parameter");
         }

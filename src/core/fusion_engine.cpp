@@ -60,6 +60,17 @@ std::string FusionParams::validationError() const {
     error << "relabel_votes " << labelling.relabel_votes << " must not be negative";
   } else if (!(labelling.relabel_decay >= 0.0 && labelling.relabel_decay <= 1.0)) {
     error << "relabel_decay " << labelling.relabel_decay << " must be in 0..1";
+  } else if (!(tracking.association_gate > 0.0 && tracking.association_gate <= 5.0)) {
+    error << "tracking/association_gate " << tracking.association_gate << " m must be in (0, 5]";
+  } else if (tracking.min_sensors_to_start < 0 || tracking.min_sensors_to_start > 64) {
+    error << "tracking/min_sensors_to_start " << tracking.min_sensors_to_start
+          << " must be in 0..64 (0: a majority of the sensors that see the place)";
+  } else if (tracking.start_frames < 1 || tracking.start_frames > 1000) {
+    error << "tracking/start_frames " << tracking.start_frames << " must be in 1..1000";
+  } else if (!(tracking.track_max_coast >= 0.0 && tracking.track_max_coast <= 3600.0)) {
+    error << "tracking/track_max_coast " << tracking.track_max_coast << " s must be in 0..3600";
+  } else if (tracking.max_tracks < 1 || tracking.max_tracks > 64) {
+    error << "tracking/max_tracks " << tracking.max_tracks << " must be in 1..64";
   }
   for (int joint = 0; joint < kJointCount && error.tellp() == 0; ++joint) {
     if (!(joint_speed_sigmas[joint] > 0.0) || !std::isfinite(joint_speed_sigmas[joint])) {
@@ -68,6 +79,24 @@ std::string FusionParams::validationError() const {
     }
   }
   return error.str();
+}
+
+void addStats(const FusionStats& from, FusionStats* to) {
+  to->frames += from.frames;
+  to->dropped_stale += from.dropped_stale;
+  to->resets += from.resets;
+  to->reinitialisations += from.reinitialisations;
+  to->coasting_stops += from.coasting_stops;
+  to->input.invalid_joints += from.input.invalid_joints;
+  to->input.clamped_confidences += from.input.clamped_confidences;
+  to->input.rejected_masks += from.input.rejected_masks;
+  to->input.rejected_skeletons += from.input.rejected_skeletons;
+  to->labelling.back_views += from.labelling.back_views;
+  to->labelling.bent_knee_views += from.labelling.bent_knee_views;
+  to->labelling.relabellings += from.labelling.relabellings;
+  to->gate.accepted += from.gate.accepted;
+  to->gate.rejected += from.gate.rejected;
+  for (size_t kind = 0; kind < from.wins.size(); ++kind) to->wins[kind] += from.wins[kind];
 }
 
 static const FusionParams& validated(const FusionParams& params) {

@@ -42,6 +42,16 @@ const std::vector<FusionNumberKey>& fusionNumberKeys() {
        [](P* p, double v) { p->kalman.measurement_noise = v; }},
       {"kalman/velocity_decay", false, -kBig, kBig, [](P* p, double v) { p->kalman.velocity_decay = v; }},
       {"kalman/gate", false, -kBig, kBig, [](P* p, double v) { p->kalman.gate = v; }},
+      {"tracking/association_gate", false, -kBig, kBig,
+       [](P* p, double v) { p->tracking.association_gate = v; }},
+      {"tracking/min_sensors_to_start", true, 0, 1000,
+       [](P* p, double v) { p->tracking.min_sensors_to_start = static_cast<int>(v); }},
+      {"tracking/start_frames", true, 0, 100000,
+       [](P* p, double v) { p->tracking.start_frames = static_cast<int>(v); }},
+      {"tracking/track_max_coast", false, -kBig, kBig,
+       [](P* p, double v) { p->tracking.track_max_coast = v; }},
+      {"tracking/max_tracks", true, 0, 1000,
+       [](P* p, double v) { p->tracking.max_tracks = static_cast<int>(v); }},
   };
   return keys;
 }

@@ -44,6 +44,15 @@ void HypothesisScorer::prepareViews(const std::vector<SensorInput>& inputs,
       view.mask_counts.assign(shrunk_mask_);
     }
     view.camera = inputs[k].camera.scaledTo(view.mask_counts.width(), view.mask_counts.height());
+    const BinaryMask& occluders = inputs[k].occluders;
+    view.has_occluders = occluders.width == mask.width && occluders.height == mask.height;
+    if (!view.has_occluders) continue;
+    if (factor == 1) {
+      view.occluder_counts.assign(occluders);
+    } else {
+      downsampleMaskInto(occluders, factor, &shrunk_mask_);
+      view.occluder_counts.assign(shrunk_mask_);
+    }
   }
 }
 

@@ -49,12 +49,16 @@ std::vector<FarJoint> withholdImplausibleJoints(Skeleton* fused,
   return withheld;
 }
 
-std::vector<Eigen::Vector3d> observingSensorPositions(const std::vector<SensorInput>& inputs) {
+std::vector<Eigen::Vector3d> observingSensorPositions(const std::vector<SensorFrame>& frames) {
   std::vector<Eigen::Vector3d> observing, present;
-  for (const SensorInput& input : inputs) {
-    if (!input.camera.intrinsics().validationError().empty()) continue;  // absent from the frame
-    present.push_back(input.camera.position());
-    if (input.has_skeleton) observing.push_back(input.camera.position());
+  for (const SensorFrame& frame : frames) {
+    if (!frame.present || !frame.camera.intrinsics().validationError().empty()) continue;
+    present.push_back(frame.camera.position());
+    for (const SensorUser& user : frame.users) {
+      if (!user.has_skeleton) continue;
+      observing.push_back(frame.camera.position());
+      break;
+    }
   }
   return observing.empty() ? present : observing;
 }

@@ -5,11 +5,13 @@
 
 namespace skeleton_fusion::core {
 
-double normalisedXor(const Silhouette& silhouette, const RowPrefixCounts& mask_counts) {
+double normalisedXor(const Silhouette& silhouette, const RowPrefixCounts& mask_counts,
+                     const RowPrefixCounts* occluder_counts) {
   const int mask_area = mask_counts.total();
   if (mask_area == 0) return std::numeric_limits<double>::quiet_NaN();
   const int both = silhouette.overlap(mask_counts);
-  const int exclusive = silhouette.area() + mask_area - 2 * both;
+  const int on_occluders = occluder_counts == nullptr ? 0 : silhouette.overlap(*occluder_counts);
+  const int exclusive = silhouette.area() - on_occluders + mask_area - 2 * both;
   return static_cast<double>(exclusive) / mask_area;
 }
 
@@ -29,7 +31,8 @@ double ObservationModel::cost(const Skeleton& hypothesis, const SensorView* view
     const SensorView& view = views[k];
     if (view.mask_counts.total() == 0) continue;
     renderer_.render(hypothesis, view.camera, scratch);
-    total += sensorCost(normalisedXor(*scratch, view.mask_counts));
+    total += sensorCost(normalisedXor(*scratch, view.mask_counts,
+                                       view.has_occluders ? &view.occluder_counts : nullptr));
   }
   return total;
 }

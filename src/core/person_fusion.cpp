@@ -1,19 +1,205 @@
 #include "skeleton_fusion/core/person_fusion.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace skeleton_fusion::core {
 
-PersonFusion::PersonFusion(const FusionParams& params) : params_(params) {
-  tracks_.push_back({1, std::make_unique<FusionEngine>(params)});
+namespace {
+
+// m; NiTE tracks people between about 0.5 and 4.5 m from the sensor (Kinect v1 / Xtion class).
+constexpr double kNearestTracked = 0.5;
+constexpr double kFarthestTracked = 4.5;
+
+// Sets every pixel of `from` in `into` (same size).
+void addPixels(const BinaryMask& from, BinaryMask* into) {
+  for (size_t i = 0; i < from.pixels.size(); ++i) into->pixels[i] |= from.pixels[i];
+}
+
+}  // namespace
+
+PersonFusion::PersonFusion(const FusionParams& params) : params_(params), starter_(params.tracking) {
+  const std::string error = params.validationError();
+  if (!error.empty()) throw std::invalid_argument(error);
 }
 
 std::vector<PersonEstimate> PersonFusion::process(double stamp,
-                                                  const std::vector<SensorInput>& inputs) {
-  // The association: one person, so everything any sensor sees is track 1's.
+                                                  const std::vector<SensorFrame>& frames) {
+  // A stamp far back is a bag looping or a clock reset: the people are not where they were.
+  if (has_last_stamp_ && stamp < last_stamp_ - params_.max_jump_back) reset();
+  if (!has_last_stamp_ || stamp > last_stamp_) last_stamp_ = stamp;
+  has_last_stamp_ = true;
+
+  for (Track& track : tracks_) track.user_of_sensor.resize(frames.size(), 0);
+  associate(frames, &claims_);
+  startTracks(stamp, frames, &claims_);
+
   std::vector<PersonEstimate> estimates;
-  estimates.push_back({tracks_.front().id, tracks_.front().engine->process(stamp, inputs)});
+  estimates.reserve(tracks_.size());
+  inputs_.resize(frames.size());
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    Track& track = tracks_[t];
+    std::vector<UnclaimedSkeleton> seen;  // this frame's skeletons of the person
+    for (size_t s = 0; s < frames.size(); ++s) {
+      inputFor(static_cast<int>(t), frames[s], static_cast<int>(s), claims_[s], &inputs_[s]);
+      if (inputs_[s].has_skeleton) seen.push_back({static_cast<int>(s), 0, bodyAnchors(inputs_[s].skeleton)});
+    }
+    PersonEstimate estimate{track.id, track.engine->process(stamp, inputs_)};
+    if (!seen.empty()) track.last_seen = std::max(track.last_seen, stamp);
+    if (estimate.output.valid) {
+      track.anchors = bodyAnchors(estimate.output.skeleton);
+    } else if (!seen.empty()) {
+      track.anchors = meanAnchors(seen);
+    }
+    estimates.push_back(std::move(estimate));
+  }
+
+  // Tracks nobody has seen for too long end; their last estimate is not returned.
+  for (size_t t = tracks_.size(); t-- > 0;) {
+    if (stamp - tracks_[t].last_seen > params_.tracking.track_max_coast) {
+      estimates.erase(estimates.begin() + t);
+      endTrack(t);
+    }
+  }
   return estimates;
+}
+
+void PersonFusion::associate(const std::vector<SensorFrame>& frames,
+                             std::vector<std::vector<int>>* claims) {
+  std::vector<BodyAnchors> track_anchors;
+  for (const Track& track : tracks_) track_anchors.push_back(track.anchors);
+  claims->resize(frames.size());
+  std::vector<BodyAnchors> skeletons;
+  std::vector<int> skeleton_user;
+  for (size_t s = 0; s < frames.size(); ++s) {
+    std::vector<int>& claim = (*claims)[s];
+    claim.assign(frames[s].present ? frames[s].users.size() : 0, -1);
+    skeletons.clear();
+    skeleton_user.clear();
+    for (size_t u = 0; u < claim.size(); ++u) {
+      if (!frames[s].users[u].has_skeleton) continue;
+      skeletons.push_back(bodyAnchors(frames[s].users[u].skeleton));
+      skeleton_user.push_back(static_cast<int>(u));
+    }
+    const std::vector<int> track_of =
+        associateSkeletons(track_anchors, skeletons, params_.tracking.association_gate);
+    for (size_t k = 0; k < track_of.size(); ++k) {
+      claim[skeleton_user[k]] = track_of[k];
+      if (track_of[k] >= 0) ++stats_.associated;
+    }
+  }
+}
+
+void PersonFusion::startTracks(double stamp, const std::vector<SensorFrame>& frames,
+                               std::vector<std::vector<int>>* claims) {
+  std::vector<UnclaimedSkeleton> unclaimed;
+  for (size_t s = 0; s < frames.size(); ++s) {
+    for (size_t u = 0; u < (*claims)[s].size(); ++u) {
+      const SensorUser& user = frames[s].users[u];
+      if (!user.has_skeleton || (*claims)[s][u] >= 0) continue;
+      unclaimed.push_back({static_cast<int>(s), static_cast<int>(u), bodyAnchors(user.skeleton)});
+    }
+  }
+  if (unclaimed.empty() && starter_.candidateCount() == 0) return;
+  const auto started = starter_.update(unclaimed, [&](const Eigen::Vector3d& place) {
+    return sensorsRequired(frames, place);
+  });
+  long claimed = 0;
+  for (const std::vector<UnclaimedSkeleton>& group : started) {
+    const BodyAnchors anchors = meanAnchors(group);
+    // Within the gate of a live track, it is that person seen twice by one sensor (the other
+    // skeleton took the track), not a new person.
+    bool duplicate = false;
+    for (const Track& track : tracks_)
+      duplicate |= anchorDistance(anchors, track.anchors) <= params_.tracking.association_gate;
+    if (duplicate) {
+      ++stats_.duplicates;
+      continue;
+    }
+    if (static_cast<int>(tracks_.size()) >= params_.tracking.max_tracks) {
+      ++stats_.over_capacity;
+      continue;
+    }
+    Track track;
+    track.id = next_track_id_++;
+    track.engine = std::make_unique<FusionEngine>(params_);
+    track.anchors = anchors;
+    track.last_seen = stamp;
+    track.user_of_sensor.assign(frames.size(), 0);
+    const int index = static_cast<int>(tracks_.size());
+    for (const UnclaimedSkeleton& member : group) (*claims)[member.sensor][member.user] = index;
+    claimed += static_cast<long>(group.size());
+    tracks_.push_back(std::move(track));
+    ++stats_.started;
+  }
+  stats_.associated += claimed;
+  stats_.rejected += static_cast<long>(unclaimed.size()) - claimed;
+}
+
+int PersonFusion::sensorsRequired(const std::vector<SensorFrame>& frames,
+                                  const Eigen::Vector3d& place) const {
+  if (params_.tracking.min_sensors_to_start > 0) return params_.tracking.min_sensors_to_start;
+  int seeing = 0;
+  for (const SensorFrame& frame : frames) {
+    if (!frame.present) continue;
+    const Eigen::Vector3d in_camera = frame.camera.toCamera(place);
+    if (in_camera.z() < kNearestTracked || in_camera.z() > kFarthestTracked) continue;
+    const Eigen::Vector2d pixel = frame.camera.projectCameraPoint(in_camera);
+    const CameraIntrinsics& intrinsics = frame.camera.intrinsics();
+    if (pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() < intrinsics.width && pixel.y() < intrinsics.height) {
+      ++seeing;
+    }
+  }
+  return std::max(1, seeing / 2 + 1);
+}
+
+void PersonFusion::inputFor(int track_index, const SensorFrame& frame, int sensor,
+                            const std::vector<int>& claims, SensorInput* input) {
+  Track& track = tracks_[track_index];
+  input->has_skeleton = false;
+  input->mask = BinaryMask();
+  input->occluders = BinaryMask();
+  input->name = frame.name;
+  input->camera = frame.camera;
+  if (!frame.present) return;
+  // The user of this person in this sensor: the one whose skeleton it took, else the label it
+  // had (NiTE may segment a user in frames without a skeleton).
+  int mine = -1;
+  for (size_t u = 0; u < claims.size(); ++u)
+    if (claims[u] == track_index) mine = static_cast<int>(u);
+  if (mine < 0 && track.user_of_sensor[sensor] > 0) {
+    for (size_t u = 0; u < frame.users.size(); ++u)
+      if (!frame.users[u].has_skeleton && frame.users[u].user_id == track.user_of_sensor[sensor]) {
+        mine = static_cast<int>(u);
+      }
+  }
+  if (mine < 0) return;
+  const SensorUser& user = frame.users[mine];
+  track.user_of_sensor[sensor] = user.user_id;
+  input->has_skeleton = claims[mine] == track_index;
+  if (input->has_skeleton) input->skeleton = user.skeleton;
+  input->mask = user.mask;
+  if (user.mask.empty()) return;
+  for (size_t u = 0; u < frame.users.size(); ++u) {
+    const BinaryMask& other = frame.users[u].mask;
+    if (static_cast<int>(u) == mine || other.width != user.mask.width || other.height != user.mask.height) {
+      continue;
+    }
+    if (input->occluders.empty()) input->occluders = BinaryMask(user.mask.width, user.mask.height);
+    addPixels(other, &input->occluders);
+  }
+}
+
+void PersonFusion::endTrack(size_t index) {
+  addStats(tracks_[index].engine->stats(), &ended_engine_stats_);
+  tracks_.erase(tracks_.begin() + index);
+  ++stats_.ended;
+}
+
+FusionStats PersonFusion::engineStats() const {
+  FusionStats total = ended_engine_stats_;
+  for (const Track& track : tracks_) addStats(track.engine->stats(), &total);
+  return total;
 }
 
 void PersonFusion::setParams(const FusionParams& params) {
@@ -22,16 +208,20 @@ void PersonFusion::setParams(const FusionParams& params) {
   const bool restart = params.method != params_.method || params.window != params_.window;
   for (Track& track : tracks_) {
     if (restart) {
+      addStats(track.engine->stats(), &ended_engine_stats_);
       track.engine = std::make_unique<FusionEngine>(params);
     } else {
       track.engine->setParams(params);
     }
   }
+  starter_.setParams(params.tracking);
   params_ = params;
 }
 
 void PersonFusion::reset() {
-  for (Track& track : tracks_) track.engine->reset();
+  while (!tracks_.empty()) endTrack(tracks_.size() - 1);
+  starter_.reset();
+  has_last_stamp_ = false;
 }
 
 }  // namespace skeleton_fusion::core

@@ -44,7 +44,7 @@ struct WorkItem {
   ros::Time time;
   tf2_msgs::TFMessage::ConstPtr tf;
   SkeletonArray::ConstPtr skeletons;
-  core::FrameGrouper<core::SensorInput>::Group group;
+  core::FrameGrouper<core::SensorFrame>::Group group;
 
   static WorkItem ofTf(const std::string& topic, const ros::Time& time, tf2_msgs::TFMessage::ConstPtr tf) {
     WorkItem item;
@@ -62,7 +62,7 @@ struct WorkItem {
     item.skeletons = std::move(skeletons);
     return item;
   }
-  static WorkItem ofGroup(core::FrameGrouper<core::SensorInput>::Group group) {
+  static WorkItem ofGroup(core::FrameGrouper<core::SensorFrame>::Group group) {
     WorkItem item;
     item.kind = kGroup;
     item.group = std::move(group);
@@ -157,7 +157,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
     }
   }
 
-  core::FrameGrouper<core::SensorInput> grouper(sensor_count, options.grouping);
+  core::FrameGrouper<core::SensorFrame> grouper(sensor_count, options.grouping);
   struct Method {
     std::string topic;
     std::unique_ptr<core::PersonFusion> fusion;
@@ -179,10 +179,9 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
   std::thread reader([&]() {
     try {
       std::vector<std::map<ros::Time, PendingCapture>> pending(sensor_count);
-      std::vector<uint16_t> user_ids(sensor_count, 0);
       const long total = static_cast<long>(all.size());
       long done = 0;
-      auto hand_over = [&](std::vector<core::FrameGrouper<core::SensorInput>::Group> groups) {
+      auto hand_over = [&](std::vector<core::FrameGrouper<core::SensorFrame>::Group> groups) {
         for (auto& group : groups) queue.push(WorkItem::ofGroup(std::move(group)));
       };
       for (const rosbag::MessageInstance& message : all) {
@@ -234,9 +233,9 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
             const geometry_msgs::TransformStamped to_world = transforms.lookupTransform(
                 options.world_frame, capture->skeletons->header.frame_id, stamp);
             CaptureProblems problems;
-            core::SensorInput input = sensorInputFromMessages(
+            core::SensorFrame input = sensorFrameFromMessages(
                 *capture->skeletons, *capture->mask, *capture->info, fromMsg(to_world.transform),
-                &user_ids[sensor], options.max_joint_distance, &problems);
+                options.max_joint_distance, &problems);
             input.name = summary.sensors[sensor];
             const std::string where = input.name + " at " + std::to_string(stamp.toSec()) + " s: ";
             if (!problems.far_joints.empty()) {
@@ -248,6 +247,12 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
             if (!problems.refused_mask.empty()) {
               if (summary.refused_masks == 0) summary.first_refused_mask = where + problems.refused_mask;
               ++summary.refused_masks;
+            }
+            const std::string unmasked = describeUnmaskedSkeletons(problems);
+            if (!unmasked.empty()) {
+              if (summary.unmasked_skeletons == 0) summary.first_unmasked_skeleton = where + unmasked;
+              summary.unmasked_skeletons += static_cast<long>(
+                  problems.unlabelled_users.size() + problems.users_without_pixels.size());
             }
             grouper.add(sensor, stamp.toSec(), std::move(input), message.getTime().toSec());
           } catch (const tf2::TransformException&) {
@@ -296,7 +301,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
       }
       ++summary.groups;
       const double stamp = item.group.stamp;
-      const std::vector<core::SensorInput> inputs = core::sensorInputsOf(std::move(item.group), sensor_count);
+      const std::vector<core::SensorFrame> inputs = core::sensorFramesOf(std::move(item.group), sensor_count);
       const std::vector<Eigen::Vector3d> positions = core::observingSensorPositions(inputs);
       for (size_t m = 0; m < methods.size(); ++m) {
         SkeletonArray fused;
@@ -323,6 +328,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
   }
   reader.join();
   if (!reader_error.empty()) throw std::runtime_error(options.input + ": " + reader_error);
+  summary.tracking = methods.front().fusion->trackingStats();
   return summary;
 }
 

@@ -1,3 +1,4 @@
+#include <array>
 #include "skeleton_fusion/ros/conversions.h"
 
 #include <sensor_msgs/image_encodings.h>
@@ -49,7 +50,7 @@ core::CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& i
   return intrinsics;
 }
 
-core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id) {
+cv::Mat labelImage(const sensor_msgs::Image& image) {
   namespace enc = sensor_msgs::image_encodings;
   const std::string what = "user mask of frame '" + image.header.frame_id + "'";
   if (image.encoding != enc::MONO8 && image.encoding != enc::TYPE_8UC1) {
@@ -72,9 +73,13 @@ core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t use
                                 std::to_string(image.data.size()) + " bytes; it needs " +
                                 std::to_string(needed));
   }
-  // A view of the message's rows (no copy), compared with the user's label.
-  const cv::Mat labels(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC1,
-                       const_cast<uint8_t*>(image.data.data()), image.step);
+  // A view of the message's rows (no copy).
+  return cv::Mat(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC1,
+                 const_cast<uint8_t*>(image.data.data()), image.step);
+}
+
+core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id) {
+  const cv::Mat labels = labelImage(image);
   core::BinaryMask mask(static_cast<int>(image.width), static_cast<int>(image.height));
   cv::Mat pixels(mask.height, mask.width, CV_8UC1, mask.pixels.data());
   cv::compare(labels, cv::Scalar(user_id), pixels, cv::CMP_EQ);
@@ -127,14 +132,28 @@ std::string maskCameraMismatch(int mask_width, int mask_height, int camera_width
   return text.str();
 }
 
-core::SensorInput sensorInputFromMessages(const SkeletonArray& skeletons,
+std::string describeUnmaskedSkeletons(const CaptureProblems& problems) {
+  std::string text;
+  auto add = [&text](const std::string& part) { text += (text.empty() ? "" : "; ") + part; };
+  for (int id : problems.unlabelled_users) {
+    add("user_id " + std::to_string(id) +
+        (id == 0 ? " is the mask's background label" : " is above the mask's 8-bit labels") +
+        ": fused without a mask");
+  }
+  for (int id : problems.users_without_pixels) {
+    add("user_id " + std::to_string(id) + " has no pixel in the user mask: fused without a mask");
+  }
+  return text;
+}
+
+core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
                                           const sensor_msgs::Image& user_mask,
                                           const sensor_msgs::CameraInfo& camera_info,
                                           const Eigen::Isometry3d& sensor_to_world,
-                                          uint16_t* user_id, double max_joint_distance,
-                                          CaptureProblems* problems) {
+                                          double max_joint_distance, CaptureProblems* problems) {
   CaptureProblems found;
-  core::SensorInput input;
+  core::SensorFrame frame;
+  frame.present = true;
   const core::CameraIntrinsics native = intrinsicsFromCameraInfo(camera_info);
   const std::string mismatch = maskCameraMismatch(static_cast<int>(user_mask.width),
                                                   static_cast<int>(user_mask.height),
@@ -142,23 +161,61 @@ core::SensorInput sensorInputFromMessages(const SkeletonArray& skeletons,
   if (!mismatch.empty()) {
     found.refused_mask = "user mask of frame '" + user_mask.header.frame_id + "' is " + mismatch;
   }
-  input.camera = core::PinholeCamera(
+  frame.camera = core::PinholeCamera(
       mismatch.empty() ? native.scaledTo(user_mask.width, user_mask.height) : native,
       sensor_to_world.inverse());
-  // One person for now: the first skeleton NiTE gives.
-  if (!skeletons.skeletons.empty()) {
-    const Skeleton& person = skeletons.skeletons.front();
+  std::array<int, 256> user_of_label;  // index into frame.users of each mask label, or -1
+  user_of_label.fill(-1);
+  for (const Skeleton& person : skeletons.skeletons) {
+    core::SensorUser user;
+    user.user_id = person.user_id;
     core::Skeleton in_sensor_frame = fromMsg(person);
-    found.far_joints = core::refuseFarJoints(&in_sensor_frame, max_joint_distance);
-    input.has_skeleton = true;
-    input.skeleton = core::transformed(in_sensor_frame, sensor_to_world);
-    *user_id = person.user_id;
+    const std::vector<core::FarJoint> far = core::refuseFarJoints(&in_sensor_frame, max_joint_distance);
+    found.far_joints.insert(found.far_joints.end(), far.begin(), far.end());
+    user.has_skeleton = true;
+    user.skeleton = core::transformed(in_sensor_frame, sensor_to_world);
+    if (person.user_id == 0 || person.user_id > 255) {
+      found.unlabelled_users.push_back(person.user_id);
+    } else if (user_of_label[person.user_id] >= 0) {
+      found.repeated_users.push_back(person.user_id);
+      continue;  // the first skeleton of a label is the user's
+    } else {
+      user_of_label[person.user_id] = static_cast<int>(frame.users.size());
+    }
+    frame.users.push_back(std::move(user));
   }
-  if (*user_id != 0 && mismatch.empty()) {
-    input.mask = maskFromLabelImage(user_mask, static_cast<uint8_t>(*user_id));
+  if (mismatch.empty()) {
+    // Every user's pixels in one pass over the label image; a label without a skeleton is a
+    // user NiTE segments but does not track (yet), kept for its mask.
+    const cv::Mat labels = labelImage(user_mask);
+    const int width = labels.cols, height = labels.rows;
+    for (int y = 0; y < height; ++y) {
+      const uint8_t* row = labels.ptr<uint8_t>(y);
+      for (int x = 0; x < width; ++x) {
+        const uint8_t label = row[x];
+        if (label == 0) continue;
+        int& index = user_of_label[label];
+        if (index < 0) {
+          index = static_cast<int>(frame.users.size());
+          core::SensorUser user;
+          user.user_id = label;
+          frame.users.push_back(std::move(user));
+        }
+        core::BinaryMask& mask = frame.users[index].mask;
+        if (mask.empty()) mask = core::BinaryMask(width, height);
+        mask.pixels[static_cast<size_t>(y) * width + x] = 1;
+      }
+    }
+  }
+  if (mismatch.empty()) {
+    for (const core::SensorUser& user : frame.users) {
+      if (user.has_skeleton && user.user_id > 0 && user.user_id <= 255 && user.mask.empty()) {
+        found.users_without_pixels.push_back(user.user_id);
+      }
+    }
   }
   if (problems) *problems = std::move(found);
-  return input;
+  return frame;
 }
 
 }  // namespace skeleton_fusion

@@ -194,8 +194,8 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
   try {
     geometry_msgs::TransformStamped to_world =
         tf_buffer_.lookupTransform(world_frame_, skeletons->header.frame_id, stamp);
-    frame = sensorInputFromMessages(*skeletons, *mask, *info, fromMsg(to_world.transform),
-                                    &sub.last_user_id, max_joint_distance_, &problems);
+    frame = sensorFrameFromMessages(*skeletons, *mask, *info, fromMsg(to_world.transform),
+                                    max_joint_distance_, &problems);
     frame.name = sub.name;
   } catch (const tf2::TransformException& error) {
     ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s: no transform from %s to %s at %.3f (%s); "
@@ -218,6 +218,11 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
     ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s: %s; the mask is left out", name_.c_str(),
                             sub.name.c_str(), problems.refused_mask.c_str());
   }
+  const std::string unmasked = describeUnmaskedSkeletons(problems);
+  if (!unmasked.empty()) {
+    ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s at %.3f: %s", name_.c_str(),
+                            sub.name.c_str(), stamp.toSec(), unmasked.c_str());
+  }
   double newest = 0.0;  // of any sensor, before this capture
   long resets = 0;
   {
@@ -233,6 +238,11 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
     if (!problems.refused_mask.empty()) {
       ++counters.refused_masks;
       counters.last_problem = problems.refused_mask;
+    }
+    if (!unmasked.empty()) {
+      counters.unmasked_skeletons += static_cast<long>(problems.unlabelled_users.size() +
+                                                       problems.users_without_pixels.size());
+      counters.last_problem = unmasked;
     }
     for (const SensorCounters& other : counters_) newest = std::max(newest, other.last_stamp);
     counters.last_stamp = stamp.toSec();
@@ -297,13 +307,13 @@ void FusionRos::work() {
 
 void FusionRos::fuse(Group&& group) {
   const double stamp = group.stamp, last_arrival = group.last_arrival;
-  const std::vector<core::SensorInput> inputs =
-      core::sensorInputsOf(std::move(group), static_cast<int>(sensor_names_.size()));
+  const std::vector<SensorFrame> inputs =
+      core::sensorFramesOf(std::move(group), static_cast<int>(sensor_names_.size()));
   const std::vector<core::PersonEstimate> estimates = fusion_->process(stamp, inputs);
   const std::vector<Eigen::Vector3d> observing = core::observingSensorPositions(inputs);
   std::string members;  // the sensors of this frame, for the engine's messages about it
   for (size_t k = 0; k < inputs.size(); ++k) {
-    if (!inputs[k].camera.intrinsics().validationError().empty()) continue;  // absent
+    if (!inputs[k].present) continue;
     members += (members.empty() ? "" : ", ") + sensor_names_[k];
   }
   long withheld = 0;
@@ -388,9 +398,11 @@ void FusionRos::fuse(Group&& group) {
   if (want_markers) {
     if (publish_sensor_markers_) {
       for (size_t k = 0; k < inputs.size(); ++k) {
-        if (!inputs[k].has_skeleton) continue;
-        appendSkeletonMarkers(inputs[k].skeleton, header, sensor_names_[k], 0,
-                              colour(0.5f, 0.5f, 0.9f, 0.6f), 0.2, &markers);
+        for (const core::SensorUser& user : inputs[k].users) {
+          if (!user.has_skeleton) continue;
+          appendSkeletonMarkers(user.skeleton, header, sensor_names_[k], user.user_id,
+                                colour(0.5f, 0.5f, 0.9f, 0.6f), 0.2, &markers);
+        }
       }
     }
     if (!markers.markers.empty()) markers_publisher_.publish(markers);
@@ -403,14 +415,21 @@ void FusionRos::fuse(Group&& group) {
     ++published_;
     latencies_.add(ros::WallTime::now().toSec() - last_arrival);
   }
-  engine_stats_ = fusion_->tracks().front().engine->stats();
+  engine_stats_ = fusion_->engineStats();
+  tracking_stats_ = fusion_->trackingStats();
+  live_tracks_ = static_cast<long>(fusion_->tracks().size());
 }
 
-void FusionRos::publishDebugImage(const std::vector<core::SensorInput>& inputs,
+void FusionRos::publishDebugImage(const std::vector<SensorFrame>& inputs,
                                   const std_msgs::Header& header, const core::Skeleton* fused) {
   std::vector<core::OverlayView> views(inputs.size());
   for (size_t k = 0; k < inputs.size(); ++k) {
-    views[k].mask = inputs[k].mask;
+    for (const core::SensorUser& user : inputs[k].users) {  // everybody's pixels
+      if (user.mask.empty()) continue;
+      if (views[k].mask.empty()) views[k].mask = core::BinaryMask(user.mask.width, user.mask.height);
+      if (user.mask.width != views[k].mask.width || user.mask.height != views[k].mask.height) continue;
+      for (size_t i = 0; i < user.mask.pixels.size(); ++i) views[k].mask.pixels[i] |= user.mask.pixels[i];
+    }
     views[k].camera = inputs[k].camera;
     views[k].name = sensor_names_[k];  // also for a sensor absent from this frame
   }
@@ -452,6 +471,7 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   status.add("captures without a transform", counters.no_transform);
   status.add("joints refused (farther than max_joint_distance)", counters.far_joints);
   status.add("masks left out (not camera_info's aspect ratio)", counters.refused_masks);
+  status.add("skeletons without a mask (user_id 0, over 255, or no pixel)", counters.unmasked_skeletons);
   status.add("messages per second (last measured)", flood_guard_->lastRate(sensor));
   status.add("times unsubscribed for flooding", flood_guard_->stops(sensor));
   status.add("last problem", counters.last_problem);
@@ -484,7 +504,14 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("duplicate captures dropped (a sensor faster than the others)", grouping.replaced_duplicates);
   status.add("resets (stamps went back: bag loop)", grouping.resets + engine.resets);
   status.add("groups dropped unpolled", grouping.dropped_unpolled);
-  status.add("frames fused", engine.frames);
+  status.add("tracks alive", live_tracks_);
+  status.add("tracks started", tracking_stats_.started);
+  status.add("tracks ended", tracking_stats_.ended);
+  status.add("sensor skeletons associated with a track", tracking_stats_.associated);
+  status.add("sensor skeletons no track took (association rejections)", tracking_stats_.rejected);
+  status.add("new tracks refused (within the gate of a live track)", tracking_stats_.duplicates);
+  status.add("new tracks refused (max_tracks alive)", tracking_stats_.over_capacity);
+  status.add("frames fused (summed over tracks)", engine.frames);
   status.add("stale frames dropped", engine.dropped_stale);
   status.add("re-initialisations (gap > max_gap)", engine.reinitialisations);
   status.add("person lost (no sensor skeleton for > max_coast)", engine.coasting_stops);

@@ -82,6 +82,12 @@ int main(int argc, char** argv) {
     if (!summary.first_refused_mask.empty()) {
       std::fprintf(stderr, "fuse_bag: first mask left out: %s\n", summary.first_refused_mask.c_str());
     }
+    if (!summary.first_unmasked_skeleton.empty()) {
+      std::fprintf(stderr, "fuse_bag: %ld skeletons fused without a mask; the first: %s\n",
+                   summary.unmasked_skeletons, summary.first_unmasked_skeleton.c_str());
+    }
+    std::fprintf(stderr, "fuse_bag: %ld tracks started, %ld ended\n", summary.tracking.started,
+                 summary.tracking.ended);
     if (summary.withheld_joints > 0) {
       std::fprintf(stderr, "fuse_bag: %ld fused joints withheld by the last check\n",
                    summary.withheld_joints);

@@ -78,18 +78,20 @@ TEST(InputPlausibility, FusedJointsFarFromEverySensorOrNotFiniteAreWithheld) {
 TEST(InputPlausibility, AFrameIsCheckedAgainstTheSensorsThatSawThePersonElseThosePresent) {
   const sf::CameraIntrinsics intrinsics{285.0, 285.0, 159.5, 119.5, 320, 240};
   auto sensorAt = [&](const Eigen::Vector3d& position, bool has_skeleton) {
-    sf::SensorInput input;
-    input.camera = sf::PinholeCamera::lookingAt(intrinsics, position, Eigen::Vector3d::Zero(),
+    sf::SensorFrame frame;
+    frame.present = true;
+    frame.camera = sf::PinholeCamera::lookingAt(intrinsics, position, Eigen::Vector3d::Zero(),
                                                 Eigen::Vector3d::UnitZ());
-    input.has_skeleton = has_skeleton;
-    return input;
+    frame.users.resize(2);  // a user segmented without a skeleton, and one maybe with
+    frame.users[1].has_skeleton = has_skeleton;
+    return frame;
   };
-  std::vector<sf::SensorInput> inputs = {sensorAt({3.0, 0.0, 1.0}, false), sf::SensorInput(),
+  std::vector<sf::SensorFrame> inputs = {sensorAt({3.0, 0.0, 1.0}, false), sf::SensorFrame(),
                                          sensorAt({0.0, 3.0, 1.0}, true)};
   std::vector<Eigen::Vector3d> positions = sf::observingSensorPositions(inputs);
   ASSERT_EQ(positions.size(), 1u);
   EXPECT_NEAR((positions[0] - Eigen::Vector3d(0.0, 3.0, 1.0)).norm(), 0.0, 1e-9);
-  inputs[2].has_skeleton = false;  // nobody sees the person: the two present (not the absent one)
+  inputs[2].users[1].has_skeleton = false;  // nobody sees the person: the two present (not the absent one)
   positions = sf::observingSensorPositions(inputs);
   ASSERT_EQ(positions.size(), 2u);
   EXPECT_NEAR((positions[0] - Eigen::Vector3d(3.0, 0.0, 1.0)).norm(), 0.0, 1e-9);

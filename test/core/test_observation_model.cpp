@@ -30,6 +30,40 @@ TEST(ObservationModel, NormalisedXorMatchesPixelCounting) {
   }
 }
 
+TEST(ObservationModel, PixelsOfOccludersAreNotCountedAgainstTheSilhouette) {
+  // The mask is the person's pixels outside a block another person covers (the occluder): the
+  // silhouette's pixels on the occluder are neither right nor wrong, the rest count as before.
+  const PinholeCamera camera = ringOfCameras(1, 3.0, 160, 120)[0];
+  const SilhouetteRenderer renderer;
+  const Skeleton truth = walkingSkeleton(0.0);
+  BinaryMask full = renderer.renderMask(truth, camera);
+  BinaryMask mask = full, occluders(full.width, full.height);
+  for (int y = 0; y < full.height; ++y) {
+    for (int x = 0; x < full.width / 2 + 3; ++x) {
+      occluders.set(x, y, 1);
+      mask.set(x, y, 0);
+    }
+  }
+  ASSERT_GT(mask.area(), 100);
+  Silhouette silhouette;
+  renderer.render(truth, camera, &silhouette);
+  int silhouette_off_occluders = 0, silhouette_on_mask = 0;
+  const BinaryMask rendered = silhouette.toMask();
+  for (int y = 0; y < full.height; ++y) {
+    for (int x = 0; x < full.width; ++x) {
+      if (!rendered.at(x, y) || occluders.at(x, y)) continue;
+      ++silhouette_off_occluders;
+      silhouette_on_mask += mask.at(x, y);
+    }
+  }
+  const double expected =
+      static_cast<double>(silhouette_off_occluders + mask.area() - 2 * silhouette_on_mask) / mask.area();
+  const RowPrefixCounts occluder_counts(occluders);
+  EXPECT_NEAR(normalisedXor(silhouette, RowPrefixCounts(mask), &occluder_counts), expected, 1e-12);
+  EXPECT_LT(expected, 0.01);  // the true body, cut by the occluder, fits the rest exactly
+  EXPECT_GT(normalisedXor(silhouette, RowPrefixCounts(mask)), 0.5);  // occluders as background
+}
+
 TEST(ObservationModel, CostIsEquationSixSummedOverSensors) {
   const std::vector<PinholeCamera> cameras = ringOfCameras(3, 3.0, 160, 120);
   const ObservationModel model;  // mu = 0.1, sigma = 0.1

@@ -1,3 +1,5 @@
+// Several people: one track per person through association, starts and ends, with the sensors'
+// own user labels; one person fuses as a bare engine does.
 #include <gtest/gtest.h>
 
 #include "skeleton_fusion/core/frame_grouper.h"
@@ -14,64 +16,260 @@ FusionParams fullMirror() {
   return params;
 }
 
+// The synthetic scene's inputs as captures of one user, labelled `user_id` in every sensor.
+std::vector<SensorFrame> framesOf(const std::vector<SensorInput>& inputs, int user_id) {
+  std::vector<SensorFrame> frames(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    frames[k].present = true;
+    frames[k].camera = inputs[k].camera;
+    SensorUser user;
+    user.user_id = user_id;
+    user.has_skeleton = inputs[k].has_skeleton;
+    user.skeleton = inputs[k].skeleton;
+    user.mask = inputs[k].mask;
+    if (user.has_skeleton || !user.mask.empty()) frames[k].users.push_back(user);
+  }
+  return frames;
+}
+
+// Two people walking the synthetic scene's circle, the second 1.2 m along x from the first;
+// each sensor labels them its own way (sensor k calls the first k + 1 and the second 7 - k).
+// hidden(f, person): the person is out of every sensor's sight in frame f.
+class TwoPeople {
+ public:
+  static constexpr double kOffsetX = 1.2;
+  TwoPeople() : first_(paramsWithSeed(1)), second_(paramsWithSeed(2)) {}
+
+  double stamp = 0.0;
+  Skeleton truth[2];
+
+  std::vector<SensorFrame> next(bool first_visible = true, bool second_visible = true) {
+    const SyntheticFrame a = first_.nextFrame();
+    const SyntheticFrame b = second_.nextFrame();
+    stamp = a.stamp;
+    truth[0] = a.truth;
+    truth[1] = shifted(b.truth, {kOffsetX, 0.0, 0.0});
+    std::vector<SensorFrame> frames(a.inputs.size());
+    for (size_t k = 0; k < frames.size(); ++k) {
+      frames[k].present = true;
+      frames[k].camera = a.inputs[k].camera;
+      const bool visible[2] = {first_visible, second_visible};
+      const SensorInput* inputs[2] = {&a.inputs[k], &b.inputs[k]};
+      for (int person = 0; person < 2; ++person) {
+        if (!visible[person] || !inputs[person]->has_skeleton) continue;
+        SensorUser user;
+        user.user_id = person == 0 ? static_cast<int>(k) + 1 : 7 - static_cast<int>(k);
+        user.has_skeleton = true;
+        user.skeleton = person == 0 ? inputs[person]->skeleton
+                                    : shifted(inputs[person]->skeleton, {kOffsetX, 0.0, 0.0});
+        user.mask = renderer_.renderMask(truth[person], frames[k].camera);
+        frames[k].users.push_back(user);
+      }
+    }
+    return frames;
+  }
+
+ private:
+  static SyntheticSceneParams paramsWithSeed(unsigned seed) {
+    SyntheticSceneParams params;
+    params.seed = seed;
+    params.ring_radius = 3.5;
+    return params;
+  }
+  SyntheticScene first_, second_;
+  SilhouetteRenderer renderer_;
+};
+
+double meanJointError(const Skeleton& estimate, const Skeleton& truth) {
+  double sum = 0.0;
+  int count = 0;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!estimate.isValid(j)) continue;
+    sum += (estimate.positions[j] - truth.positions[j]).norm();
+    ++count;
+  }
+  return count > 0 ? sum / count : 1e9;
+}
+
+// The track of each person in this frame's estimates (-1: none), by nearest truth.
+std::array<int, 2> tracksOfPeople(const std::vector<PersonEstimate>& estimates, const TwoPeople& scene) {
+  std::array<int, 2> ids{-1, -1};
+  for (const PersonEstimate& estimate : estimates) {
+    if (!estimate.output.valid) continue;
+    for (int person = 0; person < 2; ++person) {
+      if (meanJointError(estimate.output.skeleton, scene.truth[person]) < 0.3) ids[person] = estimate.track_id;
+    }
+  }
+  return ids;
+}
+
 }  // namespace
 
-TEST(PersonFusion, OnePersonIsTrackOneAndFusesExactlyAsABareEngine) {
+TEST(PersonFusion, OnePersonIsTrackOneAndFusesExactlyAsABareEngineFromItsStart) {
   PersonFusion fusion(fullMirror());
   FusionEngine reference(fullMirror());
   SyntheticScene scene;
+  const int start_frames = fullMirror().tracking.start_frames;
   for (int f = 0; f < 60; ++f) {
     const SyntheticFrame frame = scene.nextFrame();
-    const std::vector<PersonEstimate> estimates = fusion.process(frame.stamp, frame.inputs);
+    const std::vector<PersonEstimate> estimates = fusion.process(frame.stamp, framesOf(frame.inputs, 1));
+    if (f < start_frames - 1) {  // the sensors have not agreed for start_frames yet
+      EXPECT_TRUE(estimates.empty()) << "frame " << f;
+      continue;
+    }
     const FusionOutput expected = reference.process(frame.stamp, frame.inputs);
-    ASSERT_EQ(estimates.size(), 1u);
+    ASSERT_EQ(estimates.size(), 1u) << "frame " << f;
     EXPECT_EQ(estimates[0].track_id, 1);
     ASSERT_EQ(estimates[0].output.valid, expected.valid);
     for (int j = 0; j < kJointCount; ++j) {
       EXPECT_EQ(estimates[0].output.skeleton.positions[j], expected.skeleton.positions[j]);
     }
   }
-  EXPECT_EQ(fusion.tracks()[0].engine->stats().frames, 60);
+  EXPECT_EQ(fusion.tracks()[0].engine->stats().frames, 60 - (start_frames - 1));
+  EXPECT_EQ(fusion.trackingStats().started, 1);
 }
 
-TEST(PersonFusion, ANewMethodRestartsTheEngineAndOtherChangesApplyInPlace) {
+TEST(PersonFusion, TwoPeopleKeepTheirOwnTracksWhateverLabelsTheSensorsGive) {
+  PersonFusion fusion(fullMirror());
+  TwoPeople scene;
+  std::array<int, 2> first_ids{-1, -1};
+  double error_sum[2] = {0.0, 0.0};
+  int scored = 0;
+  for (int f = 0; f < 150; ++f) {
+    const std::vector<PersonEstimate> estimates = fusion.process(scene.stamp, scene.next());
+    if (f < 10) continue;
+    ASSERT_EQ(estimates.size(), 2u) << "frame " << f;
+    const std::array<int, 2> ids = tracksOfPeople(estimates, scene);
+    if (first_ids[0] < 0) first_ids = ids;
+    EXPECT_EQ(ids, first_ids) << "frame " << f;  // no identity switch
+    for (const PersonEstimate& estimate : estimates) {
+      const int person = estimate.track_id == first_ids[0] ? 0 : 1;
+      error_sum[person] += meanJointError(estimate.output.skeleton, scene.truth[person]);
+    }
+    ++scored;
+  }
+  EXPECT_NE(first_ids[0], first_ids[1]);
+  EXPECT_GT(first_ids[0], 0);
+  EXPECT_EQ(fusion.trackingStats().started, 2);
+  // Each track fuses its own person: errors of a few centimetres, not the 1.2 m between them.
+  EXPECT_LT(error_sum[0] / scored, 0.08);
+  EXPECT_LT(error_sum[1] / scored, 0.08);
+}
+
+TEST(PersonFusion, ATrackSurvivesAShortOcclusionAndEndsAfterALongOne) {
+  FusionParams params = fullMirror();
+  PersonFusion fusion(params);
+  TwoPeople scene;
+  for (int f = 0; f < 30; ++f) fusion.process(scene.stamp, scene.next());
+  std::array<int, 2> ids = tracksOfPeople(fusion.process(scene.stamp, scene.next()), scene);
+  ASSERT_GT(ids[1], 0);
+  // 0.2 s (6 frames at 30 Hz) without the second person: the track coasts and keeps its id.
+  for (int f = 0; f < 6; ++f) fusion.process(scene.stamp, scene.next(true, false));
+  for (int f = 0; f < 10; ++f) fusion.process(scene.stamp, scene.next());
+  EXPECT_EQ(tracksOfPeople(fusion.process(scene.stamp, scene.next()), scene), ids);
+  EXPECT_EQ(fusion.trackingStats().started, 2);
+  EXPECT_EQ(fusion.trackingStats().ended, 0);
+
+  // Longer than track_max_coast: the track ends; back, the person gets a new id.
+  const int hidden = static_cast<int>(params.tracking.track_max_coast * 30.0) + 3;
+  for (int f = 0; f < hidden; ++f) fusion.process(scene.stamp, scene.next(true, false));
+  EXPECT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_EQ(fusion.trackingStats().ended, 1);
+  for (int f = 0; f < 10; ++f) fusion.process(scene.stamp, scene.next());
+  const std::array<int, 2> after = tracksOfPeople(fusion.process(scene.stamp, scene.next()), scene);
+  EXPECT_EQ(after[0], ids[0]);
+  EXPECT_EQ(after[1], 3);  // never a reused id
+}
+
+TEST(PersonFusion, AGhostOfOneSensorOrOneFrameStartsNoTrack) {
   PersonFusion fusion(fullMirror());
   SyntheticScene scene;
   for (int f = 0; f < 20; ++f) {
     const SyntheticFrame frame = scene.nextFrame();
-    fusion.process(frame.stamp, frame.inputs);
+    std::vector<SensorFrame> frames = framesOf(frame.inputs, 1);
+    // Sensor 0 sees a second "person" standing at the centre of the ring (1 m from the one
+    // walking round it, in every sensor's view) the whole time: one sensor of three is not a
+    // majority. In frame 10 sensors 1 and 2 see it too, for one frame only (start_frames 2).
+    SensorUser ghost;
+    ghost.user_id = 9;
+    ghost.has_skeleton = true;
+    const Skeleton standing = walkingSkeleton(0.0);
+    const Eigen::Vector3d torso = standing.positions[kTorso];
+    ghost.skeleton = shifted(standing, {-torso.x(), -torso.y(), 0.0});
+    frames[0].users.push_back(ghost);
+    if (f == 10) {
+      frames[1].users.push_back(ghost);
+      frames[2].users.push_back(ghost);
+    }
+    fusion.process(frame.stamp, frames);
   }
+  EXPECT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_EQ(fusion.trackingStats().started, 1);
+  EXPECT_GT(fusion.trackingStats().rejected, 20);
+}
+
+TEST(PersonFusion, OneSensorSplittingAPersonInTwoStartsNoSecondTrack) {
+  PersonFusion fusion(fullMirror());
+  SyntheticScene scene;
+  for (int f = 0; f < 20; ++f) {
+    const SyntheticFrame frame = scene.nextFrame();
+    std::vector<SensorFrame> frames = framesOf(frame.inputs, 1);
+    // Every sensor also gives a second user 0.3 m off the person (NiTE splitting a body): the
+    // three agree, but they lie within the gate of the live track.
+    for (SensorFrame& sensor : frames) {
+      SensorUser split;
+      split.user_id = 5;
+      split.has_skeleton = true;
+      split.skeleton = shifted(frame.truth, {0.3, 0.0, 0.0});
+      sensor.users.push_back(split);
+    }
+    fusion.process(frame.stamp, frames);
+  }
+  EXPECT_EQ(fusion.tracks().size(), 1u);
+  EXPECT_GT(fusion.trackingStats().duplicates, 0);
+}
+
+TEST(PersonFusion, ANewMethodRestartsTheEnginesAndOtherChangesApplyInPlace) {
+  PersonFusion fusion(fullMirror());
+  SyntheticScene scene;
+  for (int f = 0; f < 20; ++f) {
+    const SyntheticFrame frame = scene.nextFrame();
+    fusion.process(frame.stamp, framesOf(frame.inputs, 1));
+  }
+  const long frames = fusion.tracks()[0].engine->stats().frames;
   FusionParams params = fullMirror();
   params.observation.mu = 0.2;
   params.kalman.gate = 3.0;
   fusion.setParams(params);  // in place: the engine keeps its history
-  EXPECT_EQ(fusion.tracks()[0].engine->stats().frames, 20);
+  EXPECT_EQ(fusion.tracks()[0].engine->stats().frames, frames);
   EXPECT_DOUBLE_EQ(fusion.tracks()[0].engine->params().observation.mu, 0.2);
 
   params.method = FusionMethod::kKalman0;
-  fusion.setParams(params);  // restart: a new engine of the new method
+  fusion.setParams(params);  // restart: a new engine of the new method, counts kept in the sum
   EXPECT_EQ(fusion.tracks()[0].engine->stats().frames, 0);
-  EXPECT_EQ(fusion.params().method, FusionMethod::kKalman0);
+  EXPECT_EQ(fusion.engineStats().frames, frames);
   EXPECT_EQ(fusion.tracks()[0].engine->params().method, FusionMethod::kKalman0);
 
   params.lag = params.window;  // invalid: refused, nothing changes
   EXPECT_THROW(fusion.setParams(params), std::invalid_argument);
   EXPECT_EQ(fusion.params().lag, fullMirror().lag);
+  params = fullMirror();
+  params.tracking.association_gate = 0.0;
+  EXPECT_THROW(fusion.setParams(params), std::invalid_argument);
 }
 
-TEST(PersonFusion, SensorInputsOfAGroupAreSpreadBySensorIndex) {
-  FrameGrouper<SensorInput> grouper(3, FrameGrouperParams());
-  SensorInput input;
-  input.has_skeleton = true;
-  input.skeleton.positions[kHead] = {1.0, 2.0, 3.0};
-  grouper.add(2, 10.0, input, 10.0);
-  grouper.add(0, 10.001, SensorInput(), 10.0);
+TEST(PersonFusion, SensorFramesOfAGroupAreSpreadBySensorIndex) {
+  FrameGrouper<SensorFrame> grouper(3, FrameGrouperParams());
+  SensorFrame frame;
+  frame.present = true;
+  frame.users.resize(2);
+  grouper.add(2, 10.0, frame, 10.0);
+  grouper.add(0, 10.001, SensorFrame(), 10.0);
   const auto groups = grouper.poll(20.0);
   ASSERT_EQ(groups.size(), 1u);
-  const std::vector<SensorInput> inputs = sensorInputsOf(groups[0], 3);
-  ASSERT_EQ(inputs.size(), 3u);
-  EXPECT_FALSE(inputs[0].has_skeleton);
-  EXPECT_FALSE(inputs[1].has_skeleton);
-  EXPECT_TRUE(inputs[2].has_skeleton);
-  EXPECT_EQ(inputs[2].skeleton.positions[kHead], Eigen::Vector3d(1.0, 2.0, 3.0));
+  const std::vector<SensorFrame> frames = sensorFramesOf(groups[0], 3);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_FALSE(frames[1].present);
+  EXPECT_TRUE(frames[2].present);
+  EXPECT_EQ(frames[2].users.size(), 2u);
 }

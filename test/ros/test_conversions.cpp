@@ -194,12 +194,13 @@ Capture capture(uint32_t mask_width, uint32_t mask_height) {
 
 TEST(Conversions, MaskOfAnotherAspectRatioIsLeftOutAndTheCameraKeepsItsSize) {
   Capture c = capture(100, 240);
-  uint16_t user = 0;
   sf::CaptureProblems problems;
-  const sf::core::SensorInput input = sf::sensorInputFromMessages(
-      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), &user, 10.0, &problems);
-  EXPECT_TRUE(input.mask.empty());
-  EXPECT_TRUE(input.has_skeleton);
+  const sf::core::SensorFrame input = sf::sensorFrameFromMessages(
+      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
+  ASSERT_EQ(input.users.size(), 1u);
+  EXPECT_TRUE(input.users[0].mask.empty());
+  EXPECT_TRUE(input.users[0].has_skeleton);
+  EXPECT_TRUE(problems.users_without_pixels.empty());  // no mask to look in
   EXPECT_EQ(input.camera.intrinsics().width, 320);
   EXPECT_EQ(input.camera.intrinsics().height, 240);
   EXPECT_DOUBLE_EQ(input.camera.intrinsics().fx, 285.0);
@@ -209,11 +210,12 @@ TEST(Conversions, MaskOfAnotherAspectRatioIsLeftOutAndTheCameraKeepsItsSize) {
 
   // Scaled alike in both directions: used, the camera scaled to it (fx 285 / 2).
   c = capture(160, 120);
-  const sf::core::SensorInput half = sf::sensorInputFromMessages(
-      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), &user, 10.0, &problems);
+  const sf::core::SensorFrame half = sf::sensorFrameFromMessages(
+      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
   EXPECT_TRUE(problems.refused_mask.empty()) << problems.refused_mask;
-  EXPECT_EQ(half.mask.width, 160);
-  EXPECT_EQ(half.mask.area(), 160 * 120);
+  ASSERT_EQ(half.users.size(), 1u);
+  EXPECT_EQ(half.users[0].mask.width, 160);
+  EXPECT_EQ(half.users[0].mask.area(), 160 * 120);
   EXPECT_DOUBLE_EQ(half.camera.intrinsics().fx, 142.5);
   // Within a pixel of it (640x480 -> 213x160): used.
   EXPECT_TRUE(sf::maskCameraMismatch(213, 160, 640, 480).empty());
@@ -226,10 +228,11 @@ TEST(Conversions, JointsFarFromTheSensorAreRemovedAndListed) {
   c.skeletons.skeletons[0].positions[sf::Skeleton::HEAD].x = 1e6;
   Eigen::Isometry3d to_world = Eigen::Isometry3d::Identity();
   to_world.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
-  uint16_t user = 0;
   sf::CaptureProblems problems;
-  const sf::core::SensorInput input =
-      sf::sensorInputFromMessages(c.skeletons, c.mask, c.info, to_world, &user, 10.0, &problems);
+  const sf::core::SensorFrame frame =
+      sf::sensorFrameFromMessages(c.skeletons, c.mask, c.info, to_world, 10.0, &problems);
+  ASSERT_EQ(frame.users.size(), 1u);
+  const sf::core::SensorUser& input = frame.users[0];
   ASSERT_EQ(problems.far_joints.size(), 2u);
   EXPECT_EQ(problems.far_joints[0].joint, sf::core::kHead);
   EXPECT_NEAR(problems.far_joints[0].distance, std::hypot(1e6, 2.0), 1e-6);
@@ -240,5 +243,40 @@ TEST(Conversions, JointsFarFromTheSensorAreRemovedAndListed) {
   EXPECT_EQ(input.skeleton.validJointCount(), sf::core::kJointCount - 2);
   // The others moved to the world frame: the torso 2 m ahead of the sensor at (1, 2, 3).
   EXPECT_NEAR((input.skeleton.positions[sf::core::kTorso] - Eigen::Vector3d(1.1, 2.0, 5.0)).norm(), 0.0, 1e-12);
-  EXPECT_EQ(user, 1);
+  EXPECT_EQ(input.user_id, 1);
+}
+
+TEST(Conversions, EveryUserOfACaptureHasItsOwnPixels) {
+  // A 4x2 label map: users 1 and 2 tracked, user 3 segmented without a skeleton, and skeletons
+  // of user 4 (no pixel), user 300 (beyond 8 bits) and a second user 1 (a repeat, dropped).
+  Capture c = capture(4, 2);
+  c.info.width = 4;
+  c.info.height = 2;
+  c.mask.data = {1, 1, 2, 0,
+                 3, 2, 2, 0};
+  sf::Skeleton other = c.skeletons.skeletons[0];
+  for (uint16_t id : {2, 4, 300, 1}) {
+    other.user_id = id;
+    c.skeletons.skeletons.push_back(other);
+  }
+  sf::CaptureProblems problems;
+  const sf::core::SensorFrame frame = sf::sensorFrameFromMessages(
+      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
+  ASSERT_EQ(frame.users.size(), 5u);  // 1, 2, 4, 300 with skeletons, then 3 from the map
+  const int ids[] = {1, 2, 4, 300, 3};
+  const int areas[] = {2, 3, 0, 0, 1};
+  for (int u = 0; u < 5; ++u) {
+    EXPECT_EQ(frame.users[u].user_id, ids[u]);
+    EXPECT_EQ(frame.users[u].has_skeleton, u < 4);
+    EXPECT_EQ(frame.users[u].mask.empty() ? 0 : frame.users[u].mask.area(), areas[u]) << "user " << ids[u];
+  }
+  EXPECT_EQ(frame.users[1].mask.at(2, 0), 1);
+  EXPECT_EQ(frame.users[1].mask.at(1, 1), 1);
+  EXPECT_EQ(frame.users[1].mask.at(0, 0), 0);
+  EXPECT_EQ(problems.unlabelled_users, (std::vector<int>{300}));
+  EXPECT_EQ(problems.repeated_users, (std::vector<int>{1}));
+  EXPECT_EQ(problems.users_without_pixels, (std::vector<int>{4}));
+  const std::string text = sf::describeUnmaskedSkeletons(problems);
+  EXPECT_NE(text.find("user_id 300 is above the mask's 8-bit labels"), std::string::npos) << text;
+  EXPECT_NE(text.find("user_id 4 has no pixel in the user mask"), std::string::npos) << text;
 }

@@ -22,6 +22,7 @@
 #include "skeleton_fusion/core/sensor_input.h"
 #include "skeleton_fusion/core/skeleton_kalman_filter.h"
 #include "skeleton_fusion/core/skeleton_model.h"
+#include "skeleton_fusion/core/tracking_params.h"
 #include "skeleton_fusion/core/viterbi_smoother.h"
 
 namespace skeleton_fusion::core {
@@ -55,6 +56,8 @@ struct FusionParams {
   double inferred_noise_scale = 10.0;
   // full_mirror only: back views and bent knees steer the labelling (labelling_cues.h).
   LabellingCueParams labelling;
+  // Several people (person_fusion.h): association, when tracks start and end. Not the engine's.
+  TrackingParams tracking;
 
   // Empty when usable, else what is wrong, naming the value.
   std::string validationError() const;
@@ -82,6 +85,9 @@ struct FusionStats {
   GateCounts gate;                 // Kalman measurement gate
   std::array<long, kHypothesisKindCount> wins{};  // winning hypothesis kind per frame
 };
+
+// Adds every count of `from` to `to` (the engines of several tracks).
+void addStats(const FusionStats& from, FusionStats* to);
 
 class FusionEngine {
  public:

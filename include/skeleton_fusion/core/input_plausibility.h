@@ -38,9 +38,9 @@ std::vector<FarJoint> withholdImplausibleJoints(Skeleton* fused,
                                                 const std::vector<Eigen::Vector3d>& sensor_positions,
                                                 double max_distance);
 
-// The positions to check a fused frame against: the sensors that gave a skeleton to it, else
-// every sensor present in it (one whose camera is usable).
-std::vector<Eigen::Vector3d> observingSensorPositions(const std::vector<SensorInput>& inputs);
+// The positions to check a fused frame against: the sensors that gave a skeleton (of anybody)
+// to it, else every sensor present in it (one whose camera is usable).
+std::vector<Eigen::Vector3d> observingSensorPositions(const std::vector<SensorFrame>& frames);
 
 // "left_hand at 1.73205e+30 m, head at 1.7e+06 m (over 10 m)", for log lines.
 std::string describeFarJoints(const std::vector<FarJoint>& joints, double max_distance);

@@ -3,6 +3,8 @@
 //   D(k, l) = |S_k XOR S_{l,k}| / |S_k|          (eq. 5)
 //   cost(l) = sum_k (D(k, l) - mu)^2 / sigma^2    (eq. 6, as a negative log-likelihood)
 // A sensor whose mask is empty (area 0) says nothing about the hypothesis and adds no cost.
+// With several people, the pixels of the others in front of this one (occluders) are neither
+// this person nor background: where the silhouette falls on them it is not counted as wrong.
 #pragma once
 
 #include <vector>
@@ -23,10 +25,15 @@ struct ObservationParams {
 struct SensorView {
   PinholeCamera camera;
   RowPrefixCounts mask_counts;
+  bool has_occluders = false;      // other people's pixels are known
+  RowPrefixCounts occluder_counts;  // those pixels (disjoint from the mask), when has_occluders
 };
 
 // Normalised XOR distance D of eq. 5 (XOR = |A| + |B| - 2 |A and B|). NaN when the mask is empty.
-double normalisedXor(const Silhouette& silhouette, const RowPrefixCounts& mask_counts);
+// With occluders O (disjoint from the mask B), the silhouette's pixels on O are left out:
+// XOR = |A| - |A and O| + |B| - 2 |A and B|.
+double normalisedXor(const Silhouette& silhouette, const RowPrefixCounts& mask_counts,
+                     const RowPrefixCounts* occluder_counts = nullptr);
 
 class ObservationModel {
  public:

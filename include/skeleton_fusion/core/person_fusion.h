@@ -1,15 +1,17 @@
-// One fusion engine per tracked person, behind an association step that says which sensor
-// input belongs to which person. For now the association knows one person: every sensor's
-// input is that person (the driver picks, per sensor, the user it follows), passed on without
-// a copy, and the person keeps track id 1 for the life of the component. Ids, TF frame names
-// and markers are per track already, so that the several-people issue only has to replace
-// the association in process().
+// The fusion of everybody the sensors see: an association step per frame says which sensor
+// skeleton is which person (person_association.h), new tracks start from the skeletons no
+// track took (track_starter.h), and each track runs its own fusion engine on the skeletons and
+// user masks of exactly its person, the other people's pixels being occluders (observation_model.h)
+// rather than background. Track ids are new integers, never reused while the object lives.
+// TrackingParams (FusionParams::tracking) say when tracks start and end.
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "skeleton_fusion/core/fusion_engine.h"
+#include "skeleton_fusion/core/person_association.h"
+#include "skeleton_fusion/core/track_starter.h"
 
 namespace skeleton_fusion::core {
 
@@ -18,42 +20,79 @@ struct PersonEstimate {
   FusionOutput output;
 };
 
+struct TrackingStats {
+  long started = 0;     // tracks started
+  long ended = 0;       // tracks ended (no skeleton for longer than track_max_coast, or a reset)
+  long associated = 0;  // sensor skeletons given to a track
+  long rejected = 0;    // sensor skeletons no track took and that started none (yet)
+  long duplicates = 0;  // candidates refused for lying within the gate of a live track
+  long over_capacity = 0;  // candidates refused because max_tracks were alive
+};
+
 class PersonFusion {
  public:
   // Throws std::invalid_argument when params are not usable.
   explicit PersonFusion(const FusionParams& params);
 
-  // Fuses one instant. `inputs` holds one entry per sensor (has_skeleton false and an empty
-  // mask for a sensor absent from this instant). Returns one estimate per track, valid or not
-  // (an invalid one may still carry warnings about the input).
-  std::vector<PersonEstimate> process(double stamp, const std::vector<SensorInput>& inputs);
+  // Fuses one instant. `frames` holds one entry per sensor (present false for a sensor absent
+  // from this instant). Returns one estimate per live track, valid or not (an invalid one may
+  // still carry warnings about the input).
+  std::vector<PersonEstimate> process(double stamp, const std::vector<SensorFrame>& frames);
 
   // Every parameter may change; a new method or window restarts the engines (the trellis and
   // filters depend on them), anything else is applied in place. Throws std::invalid_argument
   // (and keeps the old parameters) when params are not usable.
   void setParams(const FusionParams& params);
   const FusionParams& params() const { return params_; }
+  // Ends every track (their ids are not reused).
   void reset();
 
   struct Track {
-    int id;
+    int id = 0;
     std::unique_ptr<FusionEngine> engine;
+    BodyAnchors anchors;     // where the person was last: the fused estimate, else the sensors'
+    double last_seen = 0.0;  // stamp of the last frame with a sensor skeleton of this person
+    std::vector<int> user_of_sensor;  // per sensor, its label of this person (0: none yet)
   };
   const std::vector<Track>& tracks() const { return tracks_; }
+  const TrackingStats& trackingStats() const { return stats_; }
+  // The engines' counts summed over every track, ended ones included.
+  FusionStats engineStats() const;
 
  private:
+  // Per sensor, per user: the track that takes the user's skeleton this frame.
+  void associate(const std::vector<SensorFrame>& frames, std::vector<std::vector<int>>* claims);
+  void startTracks(double stamp, const std::vector<SensorFrame>& frames,
+                   std::vector<std::vector<int>>* claims);
+  // How many sensors must agree for a track to start at `place`.
+  int sensorsRequired(const std::vector<SensorFrame>& frames, const Eigen::Vector3d& place) const;
+  // What track `track` is given of sensor `sensor`'s frame.
+  void inputFor(int track, const SensorFrame& frame, int sensor,
+                const std::vector<int>& claims, SensorInput* input);
+  void endTrack(size_t index);
+
   FusionParams params_;
   std::vector<Track> tracks_;
+  TrackStarter starter_;
+  int next_track_id_ = 1;
+  bool has_last_stamp_ = false;
+  double last_stamp_ = 0.0;
+  TrackingStats stats_;
+  FusionStats ended_engine_stats_;  // of the tracks that ended
+
+  // Per-frame scratch.
+  std::vector<std::vector<int>> claims_;
+  std::vector<SensorInput> inputs_;
 };
 
-// The inputs of one grouped instant spread over `sensor_count` slots by sensor index
-// (Group: core::FrameGrouper<SensorInput>::Group); absent sensors stay empty. The frames are
+// The captures of one grouped instant spread over `sensor_count` slots by sensor index
+// (Group: core::FrameGrouper<SensorFrame>::Group); absent sensors stay absent. The frames are
 // moved out of the group (a mask is tens of kilobytes, three to sixteen of them a frame).
 template <typename Group>
-std::vector<SensorInput> sensorInputsOf(Group&& group, int sensor_count) {
-  std::vector<SensorInput> inputs(sensor_count);
-  for (auto& member : group.members) inputs[member.first] = std::move(member.second);
-  return inputs;
+std::vector<SensorFrame> sensorFramesOf(Group&& group, int sensor_count) {
+  std::vector<SensorFrame> frames(sensor_count);
+  for (auto& member : group.members) frames[member.first] = std::move(member.second);
+  return frames;
 }
 
 }  // namespace skeleton_fusion::core

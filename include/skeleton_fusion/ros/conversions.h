@@ -35,6 +35,8 @@ core::CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& i
 // is not such a label image: its encoding, no pixels, a step shorter than a row, or fewer bytes
 // than step x height.
 core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id);
+// A view of a mono8 label image's pixels (no copy); throws std::invalid_argument as above.
+cv::Mat labelImage(const sensor_msgs::Image& image);
 
 // An 8-bit RGB image (CV_8UC3 in RGB order, e.g. core::debugOverlay's) as an rgb8 message with
 // tightly packed rows. Throws std::invalid_argument naming the type of any other image.
@@ -46,23 +48,31 @@ Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg);
 struct CaptureProblems {
   std::vector<core::FarJoint> far_joints;  // removed from the skeleton
   std::string refused_mask;                // why the mask was left out; empty: it was not
+  std::vector<int> unlabelled_users;       // skeletons' user_ids no mask label can carry (0, > 255)
+  std::vector<int> repeated_users;         // user_ids of skeletons dropped as repeats
+  std::vector<int> users_without_pixels;   // skeletons' user_ids without a pixel in the mask
 };
 
-// One sensor's capture (its three messages of one stamp) as the fusion core takes it: the
-// first person's skeleton moved to the world frame, that person's pixels of the user map, the
-// camera (intrinsics from camera_info scaled to the mask, pose from sensor_to_world).
-// `user_id` carries the person's label from capture to capture, for the frames in which NiTE
-// has a mask but no skeleton. Joints farther than max_joint_distance from the sensor are
-// removed (core/input_plausibility.h); a mask whose aspect ratio is not camera_info's (see
-// maskCameraMismatch) is left out, the camera keeping camera_info's size; both are told in
+// One sensor's capture (its three messages of one stamp) as the fusion core takes it: every
+// skeleton moved to the world frame, each user's pixels of the user map as its mask (a label
+// with pixels but no skeleton is a user NiTE segments without tracking), the camera
+// (intrinsics from camera_info scaled to the mask, pose from sensor_to_world). Joints farther
+// than max_joint_distance from the sensor are removed (core/input_plausibility.h); a mask
+// whose aspect ratio is not camera_info's (see maskCameraMismatch) is left out, the camera
+// keeping camera_info's size; a skeleton whose user_id is 0 or above the mask's 8-bit labels
+// is kept without a mask; of two skeletons with one user_id the first is kept; all are told in
 // `problems` when given. Throws std::invalid_argument naming the bad message and its values
 // when camera_info is unusable or the mask is not a label image.
-core::SensorInput sensorInputFromMessages(const SkeletonArray& skeletons,
+core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
                                           const sensor_msgs::Image& user_mask,
                                           const sensor_msgs::CameraInfo& camera_info,
                                           const Eigen::Isometry3d& sensor_to_world,
-                                          uint16_t* user_id, double max_joint_distance,
+                                          double max_joint_distance,
                                           CaptureProblems* problems = nullptr);
+
+// "user_id 256 is above the mask's 8-bit labels; user_id 3 has no pixel in the user mask", or
+// empty when every skeleton of the capture has its mask.
+std::string describeUnmaskedSkeletons(const CaptureProblems& problems);
 
 // Empty when a mask of mask_width x mask_height can be camera_info's image scaled alike in
 // both directions (within a pixel: 320x240 -> 160x120, 640x480 -> 213x160), else why not,

@@ -76,7 +76,7 @@ class FusionRos {
   ~FusionRos();
 
  private:
-  using SensorFrame = core::SensorInput;  // one sensor's capture, ready for the core
+  using SensorFrame = core::SensorFrame;  // one sensor's capture, ready for the core
   using Group = core::FrameGrouper<SensorFrame>::Group;
   using Synchronizer =
       message_filters::TimeSynchronizer<SkeletonArray, sensor_msgs::Image, sensor_msgs::CameraInfo>;
@@ -86,7 +86,6 @@ class FusionRos {
     std::unique_ptr<message_filters::Subscriber<sensor_msgs::Image>> mask;
     std::unique_ptr<message_filters::Subscriber<sensor_msgs::CameraInfo>> info;
     std::unique_ptr<Synchronizer> synchronizer;
-    uint16_t last_user_id = 0;  // the person's label while NiTE has no skeleton for it
   };
   // What happened to one sensor's messages (under mutex_), for diagnostics.
   struct SensorCounters {
@@ -99,6 +98,7 @@ class FusionRos {
     double last_stamp = 0.0;     // ROS time of the newest capture, 0 before any
     long far_joints = 0;         // joints refused: farther than max_joint_distance
     long refused_masks = 0;      // masks left out: not camera_info's aspect ratio
+    long unmasked_skeletons = 0;  // skeletons without a mask: user_id 0, over 255, or no pixel
     std::string last_problem;
   };
 
@@ -110,7 +110,7 @@ class FusionRos {
   void checkFloods();  // stops listening to flooding sensors, and listens again after the pause
   void work();
   void fuse(Group&& group);  // the group's frames are moved out
-  void publishDebugImage(const std::vector<core::SensorInput>& inputs,
+  void publishDebugImage(const std::vector<SensorFrame>& inputs,
                          const std_msgs::Header& header, const core::Skeleton* fused);
   void diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -144,7 +144,9 @@ class FusionRos {
   std::vector<SensorCounters> counters_;
   std::unique_ptr<core::FloodGuard> flood_guard_;
   long withheld_joints_ = 0;  // fused joints the last check withheld (none, unless a bug)
-  core::FusionStats engine_stats_;  // the worker's engine's, copied after each frame
+  core::FusionStats engine_stats_;  // the worker's engines' (summed), copied after each frame
+  core::TrackingStats tracking_stats_;
+  long live_tracks_ = 0;
   core::RecentSamples latencies_;   // s, last capture of a group to the fused publish
   long published_ = 0, published_reported_ = 0;
   ros::WallTime last_report_;
