@@ -68,10 +68,13 @@ TEST(BagFusion, FusesEveryFrameAndCopiesWhatEvaluationNeeds) {
   // 6 s at 30 Hz from 3 sensors, one group per instant.
   EXPECT_GE(summary.captures, 3 * 180);
   EXPECT_NEAR(summary.groups, summary.captures / 3.0, 3.0);
-  EXPECT_EQ(summary.fused, summary.groups);
+  // Every instant fused but the first start_frames - 1, before the sensors agreed on a track.
+  EXPECT_EQ(summary.fused, summary.groups - (sf::core::TrackingParams().start_frames - 1));
+  EXPECT_EQ(summary.tracking.started, 1);
+  EXPECT_EQ(summary.tracking.ended, 0);
 
   auto topics = skeletonTopics(output);
-  EXPECT_EQ(static_cast<long>(topics["/fusion/skeletons"].size()), summary.fused);
+  EXPECT_EQ(static_cast<long>(topics["/fusion/skeletons"].size()), summary.groups);
   EXPECT_EQ(topics["/fusion/kalman0/skeletons"].size(), topics["/fusion/skeletons"].size());
   EXPECT_EQ(topics["/fusion/viterbi_only/skeletons"].size(), topics["/fusion/skeletons"].size());
   EXPECT_GT(topics["/mocap/skeletons"].size(), 700u);  // 6 s at 120 Hz
@@ -97,6 +100,8 @@ TEST(BagFusion, SameBagSameOutput) {
   ASSERT_EQ(first.size(), second.size());
   for (size_t i = 0; i < first.size(); ++i) {
     ASSERT_EQ(first[i]->header.stamp, second[i]->header.stamp) << i;
+    ASSERT_EQ(first[i]->skeletons.size(), second[i]->skeletons.size()) << i;
+    if (first[i]->skeletons.empty()) continue;  // before the track started
     ASSERT_EQ(first[i]->skeletons[0].positions, second[i]->skeletons[0].positions) << i;
   }
 }

@@ -252,6 +252,7 @@ TEST(Conversions, EveryUserOfACaptureHasItsOwnPixels) {
   Capture c = capture(4, 2);
   c.info.width = 4;
   c.info.height = 2;
+  c.info.K = {4.0, 0.0, 1.5, 0.0, 4.0, 0.5, 0.0, 0.0, 1.0};
   c.mask.data = {1, 1, 2, 0,
                  3, 2, 2, 0};
   sf::Skeleton other = c.skeletons.skeletons[0];
