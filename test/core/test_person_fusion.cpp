@@ -32,53 +32,19 @@ std::vector<SensorFrame> framesOf(const std::vector<SensorInput>& inputs, int us
   return frames;
 }
 
-// Two people walking the synthetic scene's circle, the second 1.2 m along x from the first;
-// each sensor labels them its own way (sensor k calls the first k + 1 and the second 7 - k).
-// hidden(f, person): the person is out of every sensor's sight in frame f.
-class TwoPeople {
- public:
-  static constexpr double kOffsetX = 1.2;
-  TwoPeople() : first_(paramsWithSeed(1)), second_(paramsWithSeed(2)) {}
+// Two people 1.2 m apart, each sensor labelling them its own way.
+SyntheticPeople twoPeople() {
+  SyntheticSceneParams params;
+  params.ring_radius = 3.5;
+  return SyntheticPeople(2, 1.2, params);
+}
 
-  double stamp = 0.0;
-  Skeleton truth[2];
-
-  std::vector<SensorFrame> next(bool first_visible = true, bool second_visible = true) {
-    const SyntheticFrame a = first_.nextFrame();
-    const SyntheticFrame b = second_.nextFrame();
-    stamp = a.stamp;
-    truth[0] = a.truth;
-    truth[1] = shifted(b.truth, {kOffsetX, 0.0, 0.0});
-    std::vector<SensorFrame> frames(a.inputs.size());
-    for (size_t k = 0; k < frames.size(); ++k) {
-      frames[k].present = true;
-      frames[k].camera = a.inputs[k].camera;
-      const bool visible[2] = {first_visible, second_visible};
-      const SensorInput* inputs[2] = {&a.inputs[k], &b.inputs[k]};
-      for (int person = 0; person < 2; ++person) {
-        if (!visible[person] || !inputs[person]->has_skeleton) continue;
-        SensorUser user;
-        user.user_id = person == 0 ? static_cast<int>(k) + 1 : 7 - static_cast<int>(k);
-        user.has_skeleton = true;
-        user.skeleton = person == 0 ? inputs[person]->skeleton
-                                    : shifted(inputs[person]->skeleton, {kOffsetX, 0.0, 0.0});
-        user.mask = renderer_.renderMask(truth[person], frames[k].camera);
-        frames[k].users.push_back(user);
-      }
-    }
-    return frames;
-  }
-
- private:
-  static SyntheticSceneParams paramsWithSeed(unsigned seed) {
-    SyntheticSceneParams params;
-    params.seed = seed;
-    params.ring_radius = 3.5;
-    return params;
-  }
-  SyntheticScene first_, second_;
-  SilhouetteRenderer renderer_;
-};
+// The scene's next frame fused (the frame first: its stamp is the scene's after next()).
+std::vector<PersonEstimate> step(PersonFusion* fusion, SyntheticPeople* scene,
+                                 const std::vector<bool>& visible = {}) {
+  const std::vector<SensorFrame> frames = scene->next(visible);
+  return fusion->process(scene->stamp(), frames);
+}
 
 double meanJointError(const Skeleton& estimate, const Skeleton& truth) {
   double sum = 0.0;
@@ -92,12 +58,12 @@ double meanJointError(const Skeleton& estimate, const Skeleton& truth) {
 }
 
 // The track of each person in this frame's estimates (-1: none), by nearest truth.
-std::array<int, 2> tracksOfPeople(const std::vector<PersonEstimate>& estimates, const TwoPeople& scene) {
+std::array<int, 2> tracksOfPeople(const std::vector<PersonEstimate>& estimates, const SyntheticPeople& scene) {
   std::array<int, 2> ids{-1, -1};
   for (const PersonEstimate& estimate : estimates) {
     if (!estimate.output.valid) continue;
     for (int person = 0; person < 2; ++person) {
-      if (meanJointError(estimate.output.skeleton, scene.truth[person]) < 0.3) ids[person] = estimate.track_id;
+      if (meanJointError(estimate.output.skeleton, scene.truth()[person]) < 0.3) ids[person] = estimate.track_id;
     }
   }
   return ids;
@@ -131,12 +97,12 @@ TEST(PersonFusion, OnePersonIsTrackOneAndFusesExactlyAsABareEngineFromItsStart) 
 
 TEST(PersonFusion, TwoPeopleKeepTheirOwnTracksWhateverLabelsTheSensorsGive) {
   PersonFusion fusion(fullMirror());
-  TwoPeople scene;
+  SyntheticPeople scene = twoPeople();
   std::array<int, 2> first_ids{-1, -1};
   double error_sum[2] = {0.0, 0.0};
   int scored = 0;
   for (int f = 0; f < 150; ++f) {
-    const std::vector<PersonEstimate> estimates = fusion.process(scene.stamp, scene.next());
+    const std::vector<PersonEstimate> estimates = step(&fusion, &scene);
     if (f < 10) continue;
     ASSERT_EQ(estimates.size(), 2u) << "frame " << f;
     const std::array<int, 2> ids = tracksOfPeople(estimates, scene);
@@ -144,7 +110,7 @@ TEST(PersonFusion, TwoPeopleKeepTheirOwnTracksWhateverLabelsTheSensorsGive) {
     EXPECT_EQ(ids, first_ids) << "frame " << f;  // no identity switch
     for (const PersonEstimate& estimate : estimates) {
       const int person = estimate.track_id == first_ids[0] ? 0 : 1;
-      error_sum[person] += meanJointError(estimate.output.skeleton, scene.truth[person]);
+      error_sum[person] += meanJointError(estimate.output.skeleton, scene.truth()[person]);
     }
     ++scored;
   }
@@ -159,24 +125,24 @@ TEST(PersonFusion, TwoPeopleKeepTheirOwnTracksWhateverLabelsTheSensorsGive) {
 TEST(PersonFusion, ATrackSurvivesAShortOcclusionAndEndsAfterALongOne) {
   FusionParams params = fullMirror();
   PersonFusion fusion(params);
-  TwoPeople scene;
-  for (int f = 0; f < 30; ++f) fusion.process(scene.stamp, scene.next());
-  std::array<int, 2> ids = tracksOfPeople(fusion.process(scene.stamp, scene.next()), scene);
+  SyntheticPeople scene = twoPeople();
+  for (int f = 0; f < 30; ++f) step(&fusion, &scene);
+  std::array<int, 2> ids = tracksOfPeople(step(&fusion, &scene), scene);
   ASSERT_GT(ids[1], 0);
   // 0.2 s (6 frames at 30 Hz) without the second person: the track coasts and keeps its id.
-  for (int f = 0; f < 6; ++f) fusion.process(scene.stamp, scene.next(true, false));
-  for (int f = 0; f < 10; ++f) fusion.process(scene.stamp, scene.next());
-  EXPECT_EQ(tracksOfPeople(fusion.process(scene.stamp, scene.next()), scene), ids);
+  for (int f = 0; f < 6; ++f) step(&fusion, &scene, {true, false});
+  for (int f = 0; f < 10; ++f) step(&fusion, &scene);
+  EXPECT_EQ(tracksOfPeople(step(&fusion, &scene), scene), ids);
   EXPECT_EQ(fusion.trackingStats().started, 2);
   EXPECT_EQ(fusion.trackingStats().ended, 0);
 
   // Longer than track_max_coast: the track ends; back, the person gets a new id.
   const int hidden = static_cast<int>(params.tracking.track_max_coast * 30.0) + 3;
-  for (int f = 0; f < hidden; ++f) fusion.process(scene.stamp, scene.next(true, false));
+  for (int f = 0; f < hidden; ++f) step(&fusion, &scene, {true, false});
   EXPECT_EQ(fusion.tracks().size(), 1u);
   EXPECT_EQ(fusion.trackingStats().ended, 1);
-  for (int f = 0; f < 10; ++f) fusion.process(scene.stamp, scene.next());
-  const std::array<int, 2> after = tracksOfPeople(fusion.process(scene.stamp, scene.next()), scene);
+  for (int f = 0; f < 10; ++f) step(&fusion, &scene);
+  const std::array<int, 2> after = tracksOfPeople(step(&fusion, &scene), scene);
   EXPECT_EQ(after[0], ids[0]);
   EXPECT_EQ(after[1], 3);  // never a reused id
 }

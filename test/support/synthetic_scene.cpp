@@ -164,4 +164,45 @@ SyntheticFrame SyntheticScene::nextFrame() {
   return frame;
 }
 
+SyntheticPeople::SyntheticPeople(int people, double spacing, const SyntheticSceneParams& params)
+    : spacing_(spacing) {
+  for (int p = 0; p < people; ++p) {
+    SyntheticSceneParams own = params;
+    own.seed = params.seed + static_cast<unsigned>(p);
+    scenes_.emplace_back(own);
+  }
+}
+
+std::vector<SensorFrame> SyntheticPeople::next(const std::vector<bool>& visible) {
+  std::vector<SyntheticFrame> frames;
+  for (SyntheticScene& scene : scenes_) frames.push_back(scene.nextFrame());
+  stamp_ = frames.front().stamp;
+  const int people = static_cast<int>(frames.size());
+  const int sensors = static_cast<int>(frames.front().inputs.size());
+  truth_.clear();
+  for (int p = 0; p < people; ++p) truth_.push_back(shifted(frames[p].truth, {p * spacing_, 0.0, 0.0}));
+  std::vector<SensorFrame> captures(sensors);
+  for (int k = 0; k < sensors; ++k) {
+    SensorFrame& capture = captures[k];
+    capture.present = true;
+    capture.camera = frames.front().inputs[k].camera;
+    BinaryMask taken(capture.camera.intrinsics().width, capture.camera.intrinsics().height);
+    for (int p = 0; p < people; ++p) {
+      const SensorInput& input = frames[p].inputs[k];
+      if ((!visible.empty() && !visible[p]) || !input.has_skeleton) continue;
+      SensorUser user;
+      user.user_id = userId(k, p);
+      user.has_skeleton = true;
+      user.skeleton = shifted(input.skeleton, {p * spacing_, 0.0, 0.0});
+      user.mask = renderer_.renderMask(truth_[p], capture.camera);
+      for (size_t i = 0; i < user.mask.pixels.size(); ++i) {
+        if (taken.pixels[i]) user.mask.pixels[i] = 0;  // one label per pixel
+        taken.pixels[i] |= user.mask.pixels[i];
+      }
+      capture.users.push_back(std::move(user));
+    }
+  }
+  return captures;
+}
+
 }  // namespace skeleton_fusion::core

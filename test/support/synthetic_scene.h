@@ -66,4 +66,25 @@ class SyntheticScene {
   long frame_index_ = 0;
 };
 
+// Several people walking the synthetic scene's circle side by side, person p shifted by
+// p * spacing along x (each with its own seed), as captures of every user: each sensor labels
+// them its own way (sensor k calls person p  (p * 5 + k) % 250 + 1, so labels differ between
+// sensors), masks rendered from the truth, overlaps going to the lower person index.
+class SyntheticPeople {
+ public:
+  SyntheticPeople(int people, double spacing, const SyntheticSceneParams& params = SyntheticSceneParams());
+  // visible[p] false: person p is out of every sensor's sight in this frame (empty: all seen).
+  std::vector<SensorFrame> next(const std::vector<bool>& visible = {});
+  double stamp() const { return stamp_; }
+  const std::vector<Skeleton>& truth() const { return truth_; }
+  int userId(int sensor, int person) const { return (person * 5 + sensor) % 250 + 1; }
+
+ private:
+  std::vector<SyntheticScene> scenes_;
+  double spacing_;
+  SilhouetteRenderer renderer_;
+  double stamp_ = 0.0;
+  std::vector<Skeleton> truth_;
+};
+
 }  // namespace skeleton_fusion::core
