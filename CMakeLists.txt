@@ -102,6 +102,7 @@ add_library(skeleton_fusion_eval
   src/eval/scored_frame.cpp
   src/eval/common_joints.cpp
   src/eval/labelling_recovery.cpp
+  src/eval/tracking_metrics.cpp
   src/eval/best_sensor.cpp
   src/eval/latency_search.cpp
   src/eval/evaluation_report.cpp
@@ -248,7 +249,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # Evaluation core unit tests: hand-made sequences with known answers.
   foreach(eval_test test_truth_track test_accuracy_metrics test_best_sensor test_latency_search
-      test_evaluation_report test_evaluation_session test_common_joints test_labelling_recovery)
+      test_evaluation_report test_evaluation_session test_common_joints test_labelling_recovery
+      test_tracking_metrics)
     catkin_add_gtest(${eval_test} test/eval/${eval_test}.cpp)
     target_link_libraries(${eval_test} skeleton_fusion_eval skeleton_fusion_test_support gtest_main)
   endforeach()

@@ -192,4 +192,30 @@ AccuracySummary AccuracyAccumulator::summary() const {
   return summary;
 }
 
+AccuracySummary pooledSummary(const std::vector<AccuracyAccumulator>& parts) {
+  if (parts.empty()) return AccuracyAccumulator().summary();
+  AccuracyAccumulator pooled = parts.front();
+  for (size_t part = 1; part < parts.size(); ++part) {
+    const AccuracyAccumulator& other = parts[part];
+    pooled.frames_ += other.frames_;
+    pooled.missing_frames_ += other.missing_frames_;
+    pooled.swapped_frames_ += other.swapped_frames_;
+    for (int joint = 0; joint < core::kJointCount; ++joint) {
+      pooled.errors_[joint].insert(pooled.errors_[joint].end(), other.errors_[joint].begin(),
+                                   other.errors_[joint].end());
+      pooled.misses_[joint] += other.misses_[joint];
+      pooled.swapped_joints_[joint] += other.swapped_joints_[joint];
+      pooled.acceleration_sum_[joint] += other.acceleration_sum_[joint];
+      pooled.acceleration_count_[joint] += other.acceleration_count_[joint];
+    }
+    for (size_t bone = 0; bone < pooled.bone_lengths_.size(); ++bone) {
+      // Only the count and the squared deviations make the spread; the mean is each part's.
+      pooled.bone_lengths_[bone].count += other.bone_lengths_[bone].count;
+      pooled.bone_lengths_[bone].sum_squared_deviations +=
+          other.bone_lengths_[bone].sum_squared_deviations;
+    }
+  }
+  return pooled.summary();
+}
+
 }  // namespace skeleton_fusion::eval

@@ -6,6 +6,7 @@
 #include <limits>
 #include <locale>
 #include <sstream>
+#include <utility>
 
 namespace skeleton_fusion::eval {
 
@@ -105,6 +106,49 @@ std::string jsonLabelling(const std::optional<LabellingRecovery>& labelling) {
          ", \"durations_s\": [" + durations + "]}";
 }
 
+std::string jsonTracking(const TrackingFigures& tracking) {
+  return "{\"frames\": " + std::to_string(tracking.frames) +
+         ", \"truth_count\": " + std::to_string(tracking.truth_count) +
+         ", \"estimate_count\": " + std::to_string(tracking.estimate_count) +
+         ", \"matches\": " + std::to_string(tracking.matches) +
+         ", \"misses\": " + std::to_string(tracking.misses) +
+         ", \"false_positives\": " + std::to_string(tracking.false_positives) +
+         ", \"id_switches\": " + std::to_string(tracking.id_switches) +
+         ", \"fragmentations\": " + std::to_string(tracking.fragmentations) +
+         ", \"tracks\": " + std::to_string(tracking.tracks) +
+         ", \"false_tracks\": " + std::to_string(tracking.false_tracks) +
+         ", \"id_true_positives\": " + std::to_string(tracking.id_true_positives) +
+         ", \"mota\": " + jsonNumber(tracking.mota) +
+         ", \"motp_mm\": " + jsonNumber(tracking.motp * kMillimetresPerMetre) +
+         ", \"idf1\": " + jsonNumber(tracking.idf1) + ", \"idp\": " + jsonNumber(tracking.idp) +
+         ", \"idr\": " + jsonNumber(tracking.idr) + "}";
+}
+
+std::string jsonPersonTracking(const std::optional<PersonTracking>& tracking) {
+  if (!tracking) return "null";
+  return "{\"present\": " + std::to_string(tracking->present) +
+         ", \"matched\": " + std::to_string(tracking->matched) +
+         ", \"missed\": " + std::to_string(tracking->missed) +
+         ", \"id_switches\": " + std::to_string(tracking->id_switches) +
+         ", \"fragmentations\": " + std::to_string(tracking->fragmentations) +
+         ", \"identity\": " +
+         (tracking->identity < 0 ? std::string("null") : std::to_string(tracking->identity)) +
+         ", \"identity_frames\": " + std::to_string(tracking->identity_frames) + "}";
+}
+
+std::string jsonPeople(const std::vector<PersonReport>& people) {
+  std::string json = "[";
+  for (size_t index = 0; index < people.size(); ++index) {
+    const PersonReport& person = people[index];
+    if (index > 0) json += ", ";
+    json += "{\"person\": " + std::to_string(person.person) + ", " +
+            jsonFigures(person.summary.overall) + ", \"common\": " + jsonCommon(person.common) +
+            ", \"labelling\": " + jsonLabelling(person.labelling) +
+            ", \"tracking\": " + jsonPersonTracking(person.tracking) + "}";
+  }
+  return json + "]";
+}
+
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string quoted = "\"";
@@ -148,6 +192,103 @@ std::string tableCell(const std::string& text, int width) {
 }
 }  // namespace
 
+namespace {
+// Control characters would break the alignment (and the terminal): shown as spaces.
+std::string printableName(std::string name) {
+  std::replace_if(name.begin(), name.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20; }, ' ');
+  return name;
+}
+
+std::string personName(const std::string& row, int person) {
+  return printableName(row) + " (person " + std::to_string(person) + ")";
+}
+
+// The people of the rows, in id order.
+std::vector<int> peopleOf(const std::vector<ReportRow>& rows) {
+  std::vector<int> people;
+  for (const ReportRow& row : rows) {
+    for (const PersonReport& person : row.people) people.push_back(person.person);
+  }
+  std::sort(people.begin(), people.end());
+  people.erase(std::unique(people.begin(), people.end()), people.end());
+  return people;
+}
+
+const PersonReport* findPerson(const ReportRow& row, int person) {
+  for (const PersonReport& report : row.people) {
+    if (report.person == person) return &report;
+  }
+  return nullptr;
+}
+
+// A table: header and lines of cells, the first column left-aligned to the longest name, the
+// others right-aligned to their header (at least 6 wide).
+class AlignedTable {
+ public:
+  explicit AlignedTable(std::vector<std::string> headers) : headers_(std::move(headers)) {}
+  void add(const std::string& name, std::vector<std::string> cells) {
+    lines_.push_back({name, std::move(cells)});
+  }
+  int width(size_t column) const {
+    return static_cast<int>(std::max<size_t>(headers_[column].size(), 6));
+  }
+  std::string text() const {
+    size_t name_width = 4;
+    for (const auto& line : lines_) name_width = std::max(name_width, line.first.size());
+    std::ostringstream table;
+    table << std::left << std::setw(static_cast<int>(name_width)) << "name" << std::right;
+    for (size_t column = 0; column < headers_.size(); ++column) {
+      table << "  " << tableCell(headers_[column], width(column));
+    }
+    table << "\n";
+    for (const auto& [name, cells] : lines_) {
+      table << std::left << std::setw(static_cast<int>(name_width)) << name << std::right;
+      for (const std::string& cell : cells) table << "  " << cell;
+      table << "\n";
+    }
+    return table.str();
+  }
+
+ private:
+  std::vector<std::string> headers_;
+  std::vector<std::pair<std::string, std::vector<std::string>>> lines_;
+};
+
+// A row's (or one person's) accuracy cells, in reportTable's columns.
+std::vector<std::string> accuracyCells(const AlignedTable& table, const AccuracySummary& summary,
+                                       const std::optional<CommonJointsFigures>& common,
+                                       const std::optional<LabellingRecovery>& labelling) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const AccuracyFigures& figures = summary.overall;
+  std::vector<std::string> cells;
+  const auto width = [&table, &cells]() { return table.width(cells.size()); };
+  for (double fraction : figures.within) cells.push_back(tableCell(100.0 * fraction, width()));
+  const double missed = figures.count > 0 ? static_cast<double>(figures.misses) /
+                                                static_cast<double>(figures.count)
+                                          : kNaN;
+  cells.push_back(tableCell(100.0 * missed, width()));
+  const double common_mpjpe = common ? common->mpjpe : kNaN;
+  const double reference_common = common ? common->reference_mpjpe : kNaN;
+  for (double metres : {figures.mpjpe, common_mpjpe, reference_common, figures.median,
+                        figures.p95, figures.max}) {
+    cells.push_back(tableCell(metres * kMillimetresPerMetre, width()));
+  }
+  cells.push_back(tableCell(std::to_string(figures.swaps), width()));
+  cells.push_back(tableCell(labelling ? std::to_string(labelling->durations.size()) : "-", width()));
+  cells.push_back(tableCell(labelling ? labelling->median() : kNaN, width(), 2));
+  cells.push_back(tableCell(labelling ? labelling->max() : kNaN, width(), 2));
+  cells.push_back(tableCell(figures.jitter, width()));
+  cells.push_back(tableCell(figures.bone_std * kMillimetresPerMetre, width()));
+  return cells;
+}
+
+double percentOf(long part, long whole) {
+  return whole > 0 ? 100.0 * static_cast<double>(part) / static_cast<double>(whole)
+                   : std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace
+
 std::string reportTable(const std::vector<ReportRow>& rows) {
   std::vector<std::string> headers;
   for (size_t level = 0; level < kErrorThresholds.size(); ++level) {
@@ -158,56 +299,72 @@ std::string reportTable(const std::vector<ReportRow>& rows) {
                              "relabel_max_s", "jitter_m/s2", "bone_std_mm"}) {
     headers.push_back(header);
   }
-  // Control characters would break the alignment (and the terminal): shown as spaces.
-  std::vector<std::string> names;
-  size_t name_width = 4;
+  AlignedTable table(headers);
   for (const ReportRow& row : rows) {
-    std::string name = row.name;
-    std::replace_if(name.begin(), name.end(),
-                    [](char c) { return static_cast<unsigned char>(c) < 0x20; }, ' ');
-    name_width = std::max(name_width, name.size());
-    names.push_back(name);
+    table.add(printableName(row.name), accuracyCells(table, row.summary, row.common, row.labelling));
   }
-
-  std::ostringstream table;
-  table << std::left << std::setw(static_cast<int>(name_width)) << "name" << std::right;
-  for (const std::string& header : headers) {
-    table << "  " << tableCell(header, static_cast<int>(std::max<size_t>(header.size(), 6)));
-  }
-  table << "\n";
-  for (size_t index = 0; index < rows.size(); ++index) {
-    const AccuracyFigures& figures = rows[index].summary.overall;
-    std::vector<std::string> cells;
-    size_t column = 0;
-    const auto width = [&headers, &column]() {
-      return static_cast<int>(std::max<size_t>(headers[column++].size(), 6));
-    };
-    const ReportRow& row = rows[index];
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    for (double fraction : figures.within) cells.push_back(tableCell(100.0 * fraction, width()));
-    const double missed = figures.count > 0 ? static_cast<double>(figures.misses) /
-                                                  static_cast<double>(figures.count)
-                                            : kNaN;
-    cells.push_back(tableCell(100.0 * missed, width()));
-    const double common = row.common ? row.common->mpjpe : kNaN;
-    const double reference_common = row.common ? row.common->reference_mpjpe : kNaN;
-    for (double metres : {figures.mpjpe, common, reference_common, figures.median, figures.p95,
-                          figures.max}) {
-      cells.push_back(tableCell(metres * kMillimetresPerMetre, width()));
+  for (const int person : peopleOf(rows)) {
+    for (const ReportRow& row : rows) {
+      if (const PersonReport* report = findPerson(row, person)) {
+        table.add(personName(row.name, person),
+                  accuracyCells(table, report->summary, report->common, report->labelling));
+      }
     }
-    cells.push_back(tableCell(std::to_string(figures.swaps), width()));
-    cells.push_back(tableCell(row.labelling ? std::to_string(row.labelling->durations.size()) : "-",
-                              width()));
-    cells.push_back(tableCell(row.labelling ? row.labelling->median() : kNaN, width(), 2));
-    cells.push_back(tableCell(row.labelling ? row.labelling->max() : kNaN, width(), 2));
-    cells.push_back(tableCell(figures.jitter, width()));
-    cells.push_back(tableCell(figures.bone_std * kMillimetresPerMetre, width()));
-
-    table << std::left << std::setw(static_cast<int>(name_width)) << names[index] << std::right;
-    for (const std::string& cell : cells) table << "  " << cell;
-    table << "\n";
   }
-  return table.str();
+  return table.text();
+}
+
+std::string trackingTable(const std::vector<ReportRow>& rows) {
+  AlignedTable table({"frames", "people", "matched", "missed%", "false_pos", "tracks",
+                      "false_tracks", "id_switches", "fragments", "mota%", "motp_mm", "idf1%",
+                      "idp%", "idr%", "identity"});
+  bool any = false;
+  for (const ReportRow& row : rows) {
+    if (!row.tracking) continue;
+    any = true;
+    const TrackingFigures& t = *row.tracking;
+    std::vector<std::string> cells;
+    const auto width = [&table, &cells]() { return table.width(cells.size()); };
+    for (long count : {t.frames, t.truth_count, t.matches}) {
+      cells.push_back(tableCell(std::to_string(count), width()));
+    }
+    cells.push_back(tableCell(percentOf(t.misses, t.truth_count), width()));
+    for (long count : {t.false_positives, t.tracks, t.false_tracks, t.id_switches,
+                       t.fragmentations}) {
+      cells.push_back(tableCell(std::to_string(count), width()));
+    }
+    cells.push_back(tableCell(100.0 * t.mota, width()));
+    cells.push_back(tableCell(t.motp * kMillimetresPerMetre, width()));
+    for (double fraction : {t.idf1, t.idp, t.idr}) {
+      cells.push_back(tableCell(100.0 * fraction, width()));
+    }
+    cells.push_back(tableCell("-", width()));
+    table.add(printableName(row.name), cells);
+  }
+  if (!any) return "";
+  for (const int person : peopleOf(rows)) {
+    for (const ReportRow& row : rows) {
+      const PersonReport* report = findPerson(row, person);
+      if (!report || !report->tracking) continue;
+      const PersonTracking& t = *report->tracking;
+      std::vector<std::string> cells;
+      const auto width = [&table, &cells]() { return table.width(cells.size()); };
+      cells.push_back(tableCell("-", width()));
+      for (long count : {t.present, t.matched}) {
+        cells.push_back(tableCell(std::to_string(count), width()));
+      }
+      cells.push_back(tableCell(percentOf(t.missed, t.present), width()));
+      for (int skipped = 0; skipped < 3; ++skipped) cells.push_back(tableCell("-", width()));
+      for (long count : {t.id_switches, t.fragmentations}) {
+        cells.push_back(tableCell(std::to_string(count), width()));
+      }
+      for (int skipped = 0; skipped < 5; ++skipped) cells.push_back(tableCell("-", width()));
+      cells.push_back(tableCell(t.identity < 0 ? std::string("-") : std::to_string(t.identity),
+                                width()));
+      table.add(personName(row.name, person), cells);
+    }
+  }
+  return table.text();
 }
 
 std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames) {
@@ -223,7 +380,10 @@ std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, lon
               jsonFigures(summary.per_joint[joint]) + "}";
     }
     json += "}, \"common\": " + jsonCommon(rows[index].common);
-    json += ", \"labelling\": " + jsonLabelling(rows[index].labelling) + "}";
+    json += ", \"labelling\": " + jsonLabelling(rows[index].labelling);
+    if (rows[index].tracking) json += ", \"tracking\": " + jsonTracking(*rows[index].tracking);
+    if (!rows[index].people.empty()) json += ", \"people\": " + jsonPeople(rows[index].people);
+    json += "}";
   }
   json += "], \"latency_s\": " + jsonNumber(latency_s);
   json += ", \"frames\": " + std::to_string(frames) + "}";
@@ -231,15 +391,51 @@ std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, lon
 }
 
 std::string reportCsv(const std::vector<ReportRow>& rows) {
+  const bool tracking_columns = std::any_of(rows.begin(), rows.end(), [](const ReportRow& row) {
+    return row.tracking.has_value() || !row.people.empty();
+  });
   std::string csv = "name,joint";
   for (size_t level = 0; level < kErrorThresholds.size(); ++level) {
     csv += ",within_" + thresholdMillimetres(level);
   }
-  csv += ",mpjpe_mm,median_mm,p95_mm,max_mm,swaps,jitter,bone_std_mm,count,misses\n";
+  csv += ",mpjpe_mm,median_mm,p95_mm,max_mm,swaps,jitter,bone_std_mm,count,misses";
+  if (tracking_columns) {
+    csv += ",person,frames,truth_count,estimate_count,matches,misses_mot,false_positives,"
+           "id_switches,fragmentations,tracks,false_tracks,mota,motp_mm,idf1,idp,idr";
+  }
+  csv += "\n";
+  const auto count = [](long value) { return "," + std::to_string(value); };
+  const auto field = [](double value) { return "," + number(value, ""); };
+  const std::string no_tracking(15, ',');
   for (const ReportRow& row : rows) {
-    csv += csvLine(row.name, "all", row.summary.overall);
+    std::string tracking = no_tracking;
+    if (row.tracking) {
+      const TrackingFigures& t = *row.tracking;
+      tracking = count(t.frames) + count(t.truth_count) + count(t.estimate_count) +
+                 count(t.matches) + count(t.misses) + count(t.false_positives) +
+                 count(t.id_switches) + count(t.fragmentations) + count(t.tracks) +
+                 count(t.false_tracks) + field(t.mota) + field(t.motp * kMillimetresPerMetre) +
+                 field(t.idf1) + field(t.idp) + field(t.idr);
+    }
+    const auto line = [&](const std::string& joint, const AccuracyFigures& figures,
+                          const std::string& person, const std::string& tracking_fields) {
+      std::string text = csvLine(row.name, joint, figures);
+      if (!tracking_columns) return text;
+      text.pop_back();  // the line break
+      return text + "," + person + tracking_fields + "\n";
+    };
+    csv += line("all", row.summary.overall, "all", tracking);
     for (int joint = 0; joint < core::kJointCount; ++joint) {
-      csv += csvLine(row.name, core::jointName(joint), row.summary.per_joint[joint]);
+      csv += line(core::jointName(joint), row.summary.per_joint[joint], "all", no_tracking);
+    }
+    for (const PersonReport& person : row.people) {
+      std::string fields = no_tracking;
+      if (person.tracking) {
+        const PersonTracking& t = *person.tracking;
+        fields = ",," + std::to_string(t.present) + "," + count(t.matched) + count(t.missed) + "," +
+                 count(t.id_switches) + count(t.fragmentations) + ",,,,,,,";
+      }
+      csv += line("all", person.summary.overall, std::to_string(person.person), fields);
     }
   }
   return csv;

@@ -4,13 +4,34 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "skeleton_fusion/core/assignment.h"
 #include "skeleton_fusion/eval/best_sensor.h"
 #include "skeleton_fusion/eval/scored_frame.h"
 
 namespace skeleton_fusion::eval {
 
+namespace {
+// cost(person, skeleton): MPJPE over the joints valid in both (NaN: none).
+Eigen::MatrixXd matchingCost(const std::vector<core::Skeleton>& truths,
+                             const std::vector<const core::Skeleton*>& skeletons) {
+  Eigen::MatrixXd cost(truths.size(), skeletons.size());
+  for (size_t person = 0; person < truths.size(); ++person) {
+    for (size_t skeleton = 0; skeleton < skeletons.size(); ++skeleton) {
+      cost(person, skeleton) = core::meanJointDistance(*skeletons[skeleton], truths[person]);
+    }
+  }
+  return cost;
+}
+
+std::vector<const core::Skeleton*> skeletonsOf(const std::vector<IdentifiedSkeleton>& identified) {
+  std::vector<const core::Skeleton*> skeletons;
+  for (const IdentifiedSkeleton& one : identified) skeletons.push_back(&one.skeleton);
+  return skeletons;
+}
+}  // namespace
+
 EvaluationSession::EvaluationSession(const EvaluationOptions& options)
-    : options_(options), truth_(options.truth_max_gap) {
+    : options_(options), coverage_(options.truth_max_gap) {
   const std::string error = options.latency_search.validationError();
   if (!error.empty()) throw std::invalid_argument("latency search: " + error);
   if (options.fixed_latency && !std::isfinite(*options.fixed_latency)) {
@@ -25,10 +46,25 @@ EvaluationSession::EvaluationSession(const EvaluationOptions& options)
     throw std::invalid_argument("max_estimates_per_stream must be at least 1");
   }
   AccuracyAccumulator check(options.accuracy);  // throws for bad accuracy options
+  TrackingAccumulator gate_check(options.match_gate);  // throws for a bad gate
+}
+
+void EvaluationSession::addTruth(double stamp, const std::vector<IdentifiedSkeleton>& people) {
+  const TruthAppend appended = coverage_.append(stamp, core::Skeleton());
+  if (appended == TruthAppend::kIgnored) return;
+  if (appended == TruthAppend::kReset) truth_.clear();
+  std::vector<int> added;
+  for (const IdentifiedSkeleton& person : people) {
+    if (std::find(added.begin(), added.end(), person.id) != added.end()) continue;
+    added.push_back(person.id);
+    truth_.try_emplace(person.id, options_.truth_max_gap).first->second.append(stamp,
+                                                                              person.skeleton);
+  }
+  if (!added.empty()) ++truth_samples_;
 }
 
 void EvaluationSession::addTruth(double stamp, const core::Skeleton& truth) {
-  truth_.append(stamp, truth);
+  addTruth(stamp, std::vector<IdentifiedSkeleton>{{1, truth}});
 }
 
 EvaluationSession::Stream& EvaluationSession::stream(const std::string& name, bool is_sensor) {
@@ -54,14 +90,33 @@ void EvaluationSession::declareStream(const std::string& name, bool is_sensor) {
   stream(name, is_sensor);
 }
 
-void EvaluationSession::addEstimate(const std::string& name, bool is_sensor, double stamp,
-                                    const core::Skeleton* skeleton) {
+void EvaluationSession::addEstimates(const std::string& name, bool is_sensor, double stamp,
+                                     const std::vector<IdentifiedSkeleton>& skeletons) {
   if (!std::isfinite(stamp)) return;
   std::vector<Estimate>& estimates = stream(name, is_sensor).estimates;
   if (estimates.size() >= options_.max_estimates_per_stream) {
     estimates.erase(estimates.begin(), estimates.begin() + estimates.size() / 10);
   }
-  estimates.push_back({stamp, skeleton != nullptr, skeleton ? *skeleton : core::Skeleton()});
+  estimates.push_back({stamp, skeletons});
+}
+
+void EvaluationSession::addEstimate(const std::string& name, bool is_sensor, double stamp,
+                                    const core::Skeleton* skeleton) {
+  std::vector<IdentifiedSkeleton> skeletons;
+  if (skeleton) skeletons.push_back({0, *skeleton});
+  addEstimates(name, is_sensor, stamp, skeletons);
+}
+
+std::optional<EvaluationSession::PresentPeople> EvaluationSession::presentAt(double stamp) const {
+  if (!coverage_.at(stamp)) return std::nullopt;
+  PresentPeople present;
+  for (const auto& [id, track] : truth_) {
+    std::optional<core::Skeleton> truth = track.at(stamp);
+    if (!truth) continue;
+    present.ids.push_back(id);
+    present.truths.push_back(std::move(*truth));
+  }
+  return present;
 }
 
 double EvaluationSession::latency(bool* estimated) const {
@@ -70,37 +125,114 @@ double EvaluationSession::latency(bool* estimated) const {
   if (truth_.empty()) return 0.0;
   bool any_sensor = false;
   for (const Stream& stream : streams_) any_sensor = any_sensor || stream.is_sensor;
-  std::vector<StampedSkeleton> pooled;
+  // Per person the estimates that are theirs: with one person every skeleton; with several,
+  // the skeletons matched to them at latency 0 (the search's range is well within the gate).
+  std::map<int, std::vector<StampedSkeleton>> pooled;
   for (const Stream& stream : streams_) {
     if (any_sensor && !stream.is_sensor) continue;
     for (const Estimate& estimate : stream.estimates) {
-      if (estimate.present) pooled.push_back({estimate.stamp, estimate.skeleton});
+      if (estimate.skeletons.empty()) continue;
+      if (truth_.size() == 1) {
+        for (const IdentifiedSkeleton& one : estimate.skeletons) {
+          pooled[truth_.begin()->first].push_back({estimate.stamp, one.skeleton});
+        }
+        continue;
+      }
+      const std::optional<PresentPeople> present = presentAt(estimate.stamp);
+      if (!present || present->ids.empty()) continue;
+      const core::AssignmentResult assignment = core::solveAssignment(
+          matchingCost(present->truths, skeletonsOf(estimate.skeletons)), options_.match_gate);
+      for (size_t person = 0; person < present->ids.size(); ++person) {
+        const int column = assignment.column_of_row[person];
+        if (column >= 0) {
+          pooled[present->ids[person]].push_back({estimate.stamp, estimate.skeletons[column].skeleton});
+        }
+      }
     }
   }
-  if (pooled.empty()) return 0.0;
-  const std::optional<LatencyEstimate> found =
-      estimateLatency(pooled, truth_, options_.latency_search);
-  if (!found) return 0.0;
+  // The people's latencies, weighted by their matched frames.
+  double weighted = 0.0;
+  long weight = 0;
+  for (const auto& [person, estimates] : pooled) {
+    if (estimates.empty()) continue;
+    const std::optional<LatencyEstimate> found =
+        estimateLatency(estimates, truth_.at(person), options_.latency_search);
+    if (!found) continue;
+    if (pooled.size() == 1) {
+      *estimated = true;
+      return found->latency;
+    }
+    weighted += found->latency * static_cast<double>(found->matched_frames);
+    weight += found->matched_frames;
+  }
+  if (weight == 0) return 0.0;
   *estimated = true;
-  return found->latency;
+  return weighted / static_cast<double>(weight);
 }
 
-ReportRow EvaluationSession::bestSensorRow(double latency, long* frames,
-                                           std::vector<ScoredFrame>* scored) const {
+EvaluationSession::PersonScore& EvaluationSession::personScore(StreamScore* score,
+                                                               int person) const {
+  return score->people.try_emplace(person, PersonScore{AccuracyAccumulator(options_.accuracy), {}})
+      .first->second;
+}
+
+EvaluationSession::StreamScore EvaluationSession::scoreStream(const Stream& stream,
+                                                              double latency) const {
+  StreamScore score;
+  score.tracking.emplace(options_.match_gate);
+  const double margin = options_.accuracy.swap_margin;
+  for (const Estimate& estimate : stream.estimates) {
+    const std::optional<PresentPeople> present = presentAt(estimate.stamp - latency);
+    if (!present) {
+      score.matched.emplace_back();
+      continue;
+    }
+    std::vector<int> tracks;
+    for (const IdentifiedSkeleton& one : estimate.skeletons) tracks.push_back(one.id);
+    const std::vector<int> column_of = score.tracking->addFrame(
+        present->ids, tracks, matchingCost(present->truths, skeletonsOf(estimate.skeletons)));
+    std::map<int, int> matched;
+    for (size_t person = 0; person < present->ids.size(); ++person) {
+      PersonScore& scored = personScore(&score, present->ids[person]);
+      const core::Skeleton& truth = present->truths[person];
+      const int column = column_of[person];
+      if (column >= 0) {
+        const core::Skeleton& skeleton = estimate.skeletons[column].skeleton;
+        scored.accuracy.add(estimate.stamp, skeleton, truth);
+        scored.frames.push_back(scoreFrame(estimate.stamp, &skeleton, truth, margin));
+      } else {
+        scored.accuracy.addMissing(estimate.stamp, truth);
+        scored.frames.push_back(scoreFrame(estimate.stamp, nullptr, truth, margin));
+      }
+      matched[present->ids[person]] = column;
+    }
+    score.matched.push_back(std::move(matched));
+  }
+  return score;
+}
+
+EvaluationSession::StreamScore EvaluationSession::bestSensorScore(
+    double latency, const std::vector<const StreamScore*>& sensors, long* frames) const {
   // Every sensor capture, by stamp; an instant is the captures within the sync window of its
   // first.
   struct Capture {
     double stamp;
     const Estimate* estimate;
+    const std::map<int, int>* matched;  // its skeleton per person, as its sensor's row matched it
   };
   std::vector<Capture> captures;
+  size_t sensor = 0;
   for (const Stream& stream : streams_) {
     if (!stream.is_sensor) continue;
-    for (const Estimate& estimate : stream.estimates) captures.push_back({estimate.stamp, &estimate});
+    const StreamScore& score = *sensors[sensor++];
+    for (size_t e = 0; e < stream.estimates.size(); ++e) {
+      captures.push_back({stream.estimates[e].stamp, &stream.estimates[e], &score.matched[e]});
+    }
   }
   std::sort(captures.begin(), captures.end(),
             [](const Capture& a, const Capture& b) { return a.stamp < b.stamp; });
-  AccuracyAccumulator accumulator(options_.accuracy);
+  StreamScore score;
+  const double margin = options_.accuracy.swap_margin;
   *frames = 0;
   for (size_t first = 0; first < captures.size();) {
     size_t end = first;
@@ -109,84 +241,149 @@ ReportRow EvaluationSession::bestSensorRow(double latency, long* frames,
       ++end;
     }
     const double stamp = captures[first].stamp;
-    const std::optional<core::Skeleton> truth = truth_.at(stamp - latency);
-    if (truth) {
-      std::vector<std::optional<core::Skeleton>> candidates;
-      std::vector<const Estimate*> sources;
+    const std::optional<PresentPeople> present = presentAt(stamp - latency);
+    if (present) {
+      // A capture the truth does not cover at its own stamp is matched against the instant's.
+      std::vector<std::map<int, int>> fallback(end - first);
       for (size_t c = first; c < end; ++c) {
-        if (!captures[c].estimate->present) continue;
-        candidates.push_back(captures[c].estimate->skeleton);
-        sources.push_back(captures[c].estimate);
+        const Estimate& estimate = *captures[c].estimate;
+        if (!captures[c].matched->empty() || estimate.skeletons.empty() || present->ids.empty()) {
+          continue;
+        }
+        const core::AssignmentResult assignment = core::solveAssignment(
+            matchingCost(present->truths, skeletonsOf(estimate.skeletons)), options_.match_gate);
+        for (size_t person = 0; person < present->ids.size(); ++person) {
+          fallback[c - first][present->ids[person]] = assignment.column_of_row[person];
+        }
       }
-      const std::optional<BestSensorChoice> best =
-          candidates.empty() ? std::nullopt : bestSensor(candidates, *truth);
-      if (best) {
-        // Scored against the truth at its own stamp, as its sensor's row scores it.
-        const Estimate& chosen = *sources[best->sensor];
-        const std::optional<core::Skeleton> own_truth = truth_.at(chosen.stamp - latency);
-        accumulator.add(chosen.stamp, chosen.skeleton, own_truth ? *own_truth : *truth);
-        // At the instant's stamp, as the fusion stamps a group by its earliest frame.
-        scored->push_back(scoreFrame(stamp, &chosen.skeleton, own_truth ? *own_truth : *truth,
-                                     options_.accuracy.swap_margin));
-      } else {
-        accumulator.addMissing(stamp, *truth);
-        scored->push_back(scoreFrame(stamp, nullptr, *truth, options_.accuracy.swap_margin));
+      for (size_t person = 0; person < present->ids.size(); ++person) {
+        const int id = present->ids[person];
+        const core::Skeleton& truth = present->truths[person];
+        std::vector<std::optional<core::Skeleton>> candidates;
+        std::vector<const core::Skeleton*> sources;
+        std::vector<double> source_stamps;
+        for (size_t c = first; c < end; ++c) {
+          const std::map<int, int>& matched =
+              captures[c].matched->empty() ? fallback[c - first] : *captures[c].matched;
+          const auto found = matched.find(id);
+          if (found == matched.end() || found->second < 0) continue;
+          candidates.push_back(captures[c].estimate->skeletons[found->second].skeleton);
+          sources.push_back(&captures[c].estimate->skeletons[found->second].skeleton);
+          source_stamps.push_back(captures[c].stamp);
+        }
+        const std::optional<BestSensorChoice> best =
+            candidates.empty() ? std::nullopt : bestSensor(candidates, truth);
+        PersonScore& scored = personScore(&score, id);
+        if (best) {
+          // Scored against the truth at its own stamp, as its sensor's row scores it.
+          const core::Skeleton& chosen = *sources[best->sensor];
+          const double chosen_stamp = source_stamps[best->sensor];
+          const std::optional<core::Skeleton> own_truth = truth_.at(id).at(chosen_stamp - latency);
+          const core::Skeleton& reference = own_truth ? *own_truth : truth;
+          scored.accuracy.add(chosen_stamp, chosen, reference);
+          // At the instant's stamp, as the fusion stamps a group by its earliest frame.
+          scored.frames.push_back(scoreFrame(stamp, &chosen, reference, margin));
+        } else {
+          scored.accuracy.addMissing(stamp, truth);
+          scored.frames.push_back(scoreFrame(stamp, nullptr, truth, margin));
+        }
       }
       ++*frames;
     }
     first = end;
   }
-  return {"best_sensor", accumulator.summary()};
+  return score;
+}
+
+ReportRow EvaluationSession::row(const std::string& name, const StreamScore& score) const {
+  ReportRow row;
+  row.name = name;
+  std::vector<AccuracyAccumulator> parts;
+  for (const auto& entry : score.people) parts.push_back(entry.second.accuracy);
+  row.summary = pooledSummary(parts);
+  if (score.tracking) row.tracking = score.tracking->figures();
+  if (truth_.size() > 1) {
+    std::vector<PersonTracking> tracking;
+    if (score.tracking) tracking = score.tracking->people();
+    for (const auto& entry : truth_) {
+      PersonReport person;
+      person.person = entry.first;
+      const auto scored = score.people.find(entry.first);
+      person.summary = scored != score.people.end() ? scored->second.accuracy.summary()
+                                                    : pooledSummary({});
+      for (const PersonTracking& figures : tracking) {
+        if (figures.person == entry.first) person.tracking = figures;
+      }
+      row.people.push_back(std::move(person));
+    }
+  }
+  return row;
 }
 
 EvaluationResult EvaluationSession::result() const {
   EvaluationResult result;
   result.latency = latency(&result.latency_estimated);
-  bool any_sensor = false;
-  for (const Stream& stream : streams_) any_sensor = any_sensor || stream.is_sensor;
-  const double margin = options_.accuracy.swap_margin;
-  // Each row's frames as scored, in row order, for the comparisons between rows.
-  std::vector<std::vector<ScoredFrame>> scored;
-  auto score = [&](const Stream& stream) {
-    AccuracyAccumulator accumulator(options_.accuracy);
-    std::vector<ScoredFrame> frames;
-    for (const Estimate& estimate : stream.estimates) {
-      const std::optional<core::Skeleton> truth = truth_.at(estimate.stamp - result.latency);
-      if (!truth) continue;
-      if (estimate.present) {
-        accumulator.add(estimate.stamp, estimate.skeleton, *truth);
-      } else {
-        accumulator.addMissing(estimate.stamp, *truth);
-      }
-      frames.push_back(scoreFrame(estimate.stamp, estimate.present ? &estimate.skeleton : nullptr,
-                                  *truth, margin));
-    }
-    scored.push_back(std::move(frames));
-    return ReportRow{stream.name, accumulator.summary(), std::nullopt, std::nullopt};
-  };
+  // Each row's scoring, in row order: sensors, best_sensor, the others.
+  std::vector<StreamScore> scores;
+  std::vector<std::string> names;
   for (const Stream& stream : streams_) {
-    if (stream.is_sensor) result.rows.push_back(score(stream));
+    if (!stream.is_sensor) continue;
+    scores.push_back(scoreStream(stream, result.latency));
+    names.push_back(stream.name);
   }
-  const std::vector<std::vector<ScoredFrame>> sensors = scored;
+  const size_t sensor_count = scores.size();
   std::optional<size_t> reference;
-  if (any_sensor) {
-    std::vector<ScoredFrame> frames;
-    result.rows.push_back(bestSensorRow(result.latency, &result.frames, &frames));
-    scored.push_back(std::move(frames));
-    reference = result.rows.size() - 1;
+  if (sensor_count > 0) {
+    std::vector<const StreamScore*> sensors;
+    for (const StreamScore& score : scores) sensors.push_back(&score);
+    StreamScore best = bestSensorScore(result.latency, sensors, &result.frames);
+    scores.push_back(std::move(best));
+    names.push_back("best_sensor");
+    reference = scores.size() - 1;
   }
   for (const Stream& stream : streams_) {
-    if (!stream.is_sensor) result.rows.push_back(score(stream));
+    if (stream.is_sensor) continue;
+    scores.push_back(scoreStream(stream, result.latency));
+    names.push_back(stream.name);
   }
-  if (!any_sensor && !result.rows.empty()) result.frames = result.rows.front().summary.frames;
+  for (size_t index = 0; index < scores.size(); ++index) {
+    result.rows.push_back(row(names[index], scores[index]));
+  }
+  if (sensor_count == 0 && !result.rows.empty()) {
+    const ReportRow& first = result.rows.front();
+    result.frames = first.tracking ? first.tracking->frames : first.summary.frames;
+  }
 
+  // Per person, the row's frames as scored (empty when it has none).
+  const auto framesOf = [](const StreamScore& score, int person) {
+    const auto found = score.people.find(person);
+    return found != score.people.end() ? found->second.frames : std::vector<ScoredFrame>();
+  };
+  std::vector<int> people;
+  for (const auto& entry : truth_) people.push_back(entry.first);
   const double window = options_.sensor_sync_window;
-  for (size_t row = 0; row < result.rows.size(); ++row) {
-    if (reference && row != *reference) {
-      result.rows[row].common =
-          commonJoints(scored[row], scored[*reference], result.rows[*reference].name, window);
+  for (size_t index = 0; index < result.rows.size(); ++index) {
+    ReportRow& row = result.rows[index];
+    if (reference && index != *reference) {
+      std::vector<std::pair<std::vector<ScoredFrame>, std::vector<ScoredFrame>>> pairs;
+      for (const int person : people) {
+        pairs.emplace_back(framesOf(scores[index], person), framesOf(scores[*reference], person));
+      }
+      row.common = commonJoints(pairs, names[*reference], window);
+      for (size_t p = 0; p < row.people.size(); ++p) {
+        row.people[p].common = commonJoints({pairs[p]}, names[*reference], window);
+      }
     }
-    if (row >= sensors.size()) result.rows[row].labelling = labellingRecovery(scored[row], sensors, window);
+    if (index >= sensor_count) {
+      std::vector<LabellingRecovery> recoveries;
+      for (const int person : people) {
+        std::vector<std::vector<ScoredFrame>> sensors;
+        for (size_t s = 0; s < sensor_count; ++s) sensors.push_back(framesOf(scores[s], person));
+        recoveries.push_back(labellingRecovery(framesOf(scores[index], person), sensors, window));
+      }
+      row.labelling = pooledRecovery(recoveries);
+      for (size_t p = 0; p < row.people.size(); ++p) row.people[p].labelling = recoveries[p];
+    }
   }
   return result;
 }

@@ -69,4 +69,16 @@ LabellingRecovery labellingRecovery(std::vector<ScoredFrame> row,
   return recovery;
 }
 
+LabellingRecovery pooledRecovery(const std::vector<LabellingRecovery>& people) {
+  LabellingRecovery pooled;
+  for (const LabellingRecovery& person : people) {
+    pooled.swapped_frames += person.swapped_frames;
+    pooled.swapped_with_correct_sensor += person.swapped_with_correct_sensor;
+    pooled.unresolved += person.unresolved;
+    pooled.durations.insert(pooled.durations.end(), person.durations.begin(),
+                            person.durations.end());
+  }
+  return pooled;
+}
+
 }  // namespace skeleton_fusion::eval

@@ -7,6 +7,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -95,31 +96,27 @@ BagEvaluation evaluateBag(const BagEvaluationOptions& options,
     const SkeletonArray::ConstPtr array = message.instantiate<SkeletonArray>();
     if (!array) continue;
     const double stamp = array->header.stamp.toSec();
-    const Skeleton* person = firstPersonOf(*array);
     const std::string& topic = message.getTopic();
     if (withoutLeadingSlash(topic) == withoutLeadingSlash(options.truth_topic)) {
       ++evaluation.truth_messages;
-      if (person) session.addTruth(stamp, fromMsg(*person));
+      session.addTruth(stamp, identifiedSkeletonsOf(*array, nullptr));
       continue;
     }
     const auto [row, is_sensor] = evaluationRowOf(topic, options.truth_topic);
     if (row.empty()) continue;
     ++evaluation.estimate_messages;
-    if (!person) {
-      session.addEstimate(row, is_sensor, stamp, nullptr);
-      continue;
-    }
-    core::Skeleton skeleton = fromMsg(*person);
-    if (array->header.frame_id != options.world_frame) {
+    std::optional<Eigen::Isometry3d> to_world;
+    if (!array->skeletons.empty() && array->header.frame_id != options.world_frame) {
       try {
-        skeleton = core::transformed(skeleton, fromMsg(transforms.lookupTransform(
-            options.world_frame, array->header.frame_id, array->header.stamp).transform));
+        to_world = fromMsg(transforms.lookupTransform(options.world_frame, array->header.frame_id,
+                                                      array->header.stamp).transform);
       } catch (const tf2::TransformException&) {
         ++evaluation.no_transform;
         continue;
       }
     }
-    session.addEstimate(row, is_sensor, stamp, &skeleton);
+    session.addEstimates(row, is_sensor, stamp,
+                         identifiedSkeletonsOf(*array, to_world ? &*to_world : nullptr));
   }
   if (progress) progress(total, total);
   if (evaluation.estimate_messages == 0) {

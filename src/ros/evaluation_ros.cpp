@@ -82,6 +82,11 @@ EvaluationRos::EvaluationRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   }
   options.latency_search.min_latency = -range;
   options.latency_search.max_latency = range;
+  options.match_gate = numberParam(pnh_, "match_gate", eval::kDefaultMatchGate);
+  if (!(options.match_gate > 0.0) || !std::isfinite(options.match_gate)) {
+    throw std::invalid_argument("~match_gate " + std::to_string(options.match_gate) +
+                                " m must be positive and finite");
+  }
   if (latency != "auto") {
     char* end = nullptr;
     const double seconds = std::strtod(latency.c_str(), &end);
@@ -188,13 +193,12 @@ bool EvaluationRos::toWorld(const std::string& frame, const ros::Time& stamp,
 }
 
 void EvaluationRos::onTruthArray(const SkeletonArray::ConstPtr& array) {
-  const Skeleton* person = firstPersonOf(*array);
-  if (!person) return;
   Eigen::Isometry3d to_world;
   if (!toWorld(array->header.frame_id, array->header.stamp, &to_world)) return;
+  const std::vector<eval::IdentifiedSkeleton> people = identifiedSkeletonsOf(*array, &to_world);
   std::lock_guard<std::mutex> lock(mutex_);
-  session_->addTruth(array->header.stamp.toSec(), core::transformed(fromMsg(*person), to_world));
-  ++truth_samples_;
+  session_->addTruth(array->header.stamp.toSec(), people);  // none: nobody is there
+  if (!people.empty()) ++truth_samples_;
 }
 
 void EvaluationRos::onMarker(int joint, const ros::Time& stamp, const std::string& frame_id,
@@ -268,22 +272,15 @@ void EvaluationRos::sampleTfTruth(const ros::TimerEvent&) {
 void EvaluationRos::onEstimate(const std::string& topic, const SkeletonArray::ConstPtr& array) {
   const auto [row, is_sensor] = evaluationRowOf(topic, truth_topic_);
   const double stamp = array->header.stamp.toSec();
-  const Skeleton* person = firstPersonOf(*array);
-  if (!person) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    session_->addEstimate(row, is_sensor, stamp, nullptr);
-    ++estimates_;
-    return;
-  }
-  Eigen::Isometry3d to_world;
-  if (!toWorld(array->header.frame_id, array->header.stamp, &to_world)) {
+  Eigen::Isometry3d to_world = Eigen::Isometry3d::Identity();
+  if (!array->skeletons.empty() && !toWorld(array->header.frame_id, array->header.stamp, &to_world)) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++no_transform_;
     return;
   }
-  const core::Skeleton skeleton = core::transformed(fromMsg(*person), to_world);
+  const std::vector<eval::IdentifiedSkeleton> skeletons = identifiedSkeletonsOf(*array, &to_world);
   std::lock_guard<std::mutex> lock(mutex_);
-  session_->addEstimate(row, is_sensor, stamp, &skeleton);
+  session_->addEstimates(row, is_sensor, stamp, skeletons);
   ++estimates_;
 }
 
@@ -316,10 +313,13 @@ void EvaluationRos::summarise(const ros::TimerEvent&) {
   for (const eval::ReportRow& row : result.rows) {
     if (row.name != "fusion") continue;
     const eval::AccuracyFigures& f = row.summary.overall;
-    ROS_INFO_NAMED(name_, "%s: fusion %.1f/%.1f/%.1f/%.1f %% within 50/100/150/200 mm, MPJPE %.1f mm "
+    const eval::TrackingFigures t = row.tracking.value_or(eval::TrackingFigures());
+    ROS_INFO_NAMED(name_, "%s: fusion %.1f/%.1f/%.1f/%.1f %% within 50/100/150/200 mm, MPJPE %.1f mm, "
+             "%ld identity switches, MOTA %.1f %%, IDF1 %.1f %% "
              "(%ld truth samples, %ld estimates, latency %.1f ms)", name_.c_str(),
              100 * f.within[0], 100 * f.within[1], 100 * f.within[2], 100 * f.within[3],
-             1e3 * f.mpjpe, truth_samples, estimates, 1e3 * result.latency);
+             1e3 * f.mpjpe, t.id_switches, 100 * t.mota, 100 * t.idf1, truth_samples, estimates,
+             1e3 * result.latency);
   }
   if (no_transform > 0) {
     ROS_WARN_THROTTLE_NAMED(60.0, name_, "%s: %ld estimates had no transform to %s", name_.c_str(), no_transform,

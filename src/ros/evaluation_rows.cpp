@@ -1,5 +1,6 @@
 #include "skeleton_fusion/ros/evaluation_rows.h"
 
+#include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/topic_names.h"
 
 namespace skeleton_fusion {
@@ -13,12 +14,15 @@ std::pair<std::string, bool> evaluationRowOf(const std::string& topic, const std
   return {stem, true};
 }
 
-const Skeleton* firstPersonOf(const SkeletonArray& array) {
-  const Skeleton* first = nullptr;
-  for (const Skeleton& skeleton : array.skeletons) {
-    if (!first || skeleton.user_id < first->user_id) first = &skeleton;
+std::vector<eval::IdentifiedSkeleton> identifiedSkeletonsOf(const SkeletonArray& array,
+                                                            const Eigen::Isometry3d* to_world) {
+  std::vector<eval::IdentifiedSkeleton> skeletons;
+  for (const Skeleton& message : array.skeletons) {
+    const core::Skeleton skeleton = fromMsg(message);
+    skeletons.push_back({static_cast<int>(message.user_id),
+                         to_world ? core::transformed(skeleton, *to_world) : skeleton});
   }
-  return first;
+  return skeletons;
 }
 
 }  // namespace skeleton_fusion

@@ -2,9 +2,10 @@
 // ros/bag_evaluation.h for the rows), as a table on stdout, JSON, CSV and a Figure-4 plot.
 //   rosrun skeleton_fusion evaluate --bag FUSED.bag [--truth /mocap/skeletons] [--json OUT.json]
 //        [--csv OUT.csv] [--plot OUT.png] [--latency auto|S] [--latency-range S]
-//        [--world-frame world]
+//        [--world-frame world] [--match-gate 0.5]
 // `--name VALUE` or `--name=VALUE`; --help lists every option with its default and bounds
-// (|latency| <= 2 s, 0 < latency range <= 2 s). A bad command line exits 2 with one line on
+// (|latency| <= 2 s, 0 < latency range <= 2 s, 0 < match gate <= 5 m). Below the accuracy
+// table, the tracking table (identity switches, MOTA, IDF1...; eval/tracking_metrics.h). A bad command line exits 2 with one line on
 // stderr; a failure 1, e.g. a bag with nothing to evaluate (the message lists its topics).
 #include <cstdio>
 #include <fstream>
@@ -26,6 +27,8 @@ namespace {
 // between the sensors and the MoCap system but a mistake.
 constexpr double kMaxLatency = 2.0;
 const tools::Bounds kLatencyBounds = tools::Bounds::closed(-kMaxLatency, kMaxLatency, "s");
+// m; a gate beyond this would match a skeleton to someone across the room.
+constexpr double kMaxMatchGate = 5.0;
 
 bool writeFile(const std::string& path, const std::string& text) {
   std::ofstream file(path);
@@ -59,6 +62,10 @@ int main(int argc, char** argv) {
   command_line.number("latency-range", &latency_range, "S",
                       tools::Bounds::aboveZero(kMaxLatency, "s"),
                       "the latency search covers -S..S");
+  command_line.number("match-gate", &options.evaluation.match_gate, "M",
+                      tools::Bounds::aboveZero(kMaxMatchGate, "m"),
+                      "a skeleton farther than M (MPJPE over common joints) from a person is not "
+                      "theirs (a false positive, the person missed)");
   if (const auto status = command_line.parse(argc, argv)) return *status;
   if (latency != "auto") {
     double fixed = 0.0;
@@ -83,6 +90,9 @@ int main(int argc, char** argv) {
                   evaluation.no_transform, options.world_frame.c_str());
     }
     std::printf("%s", skeleton_fusion::eval::reportTable(result.rows).c_str());
+    const std::string tracking = skeleton_fusion::eval::trackingTable(result.rows);
+    if (!tracking.empty()) std::printf("\ntracking (gate %.2f m)\n%s", options.evaluation.match_gate,
+                                       tracking.c_str());
     const std::string json =
         skeleton_fusion::eval::reportJson(result.rows, result.latency, result.frames);
     if (!json_path.empty() && !writeFile(json_path, json)) return 1;

@@ -5,6 +5,7 @@
 
 #include "synthetic_scene.h"
 #include "skeleton_fusion/eval/evaluation_session.h"
+#include "test_skeletons.h"
 
 using namespace skeleton_fusion;
 using eval::EvaluationOptions;
@@ -146,4 +147,147 @@ TEST(EvaluationSession, BadOptionsAreNamed) {
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("sensor_sync_window"), std::string::npos);
   }
+}
+
+namespace {
+
+using eval::IdentifiedSkeleton;
+
+// Two people standing still: person 1 a T-pose at the origin, person 2 the same 3 m along x;
+// truth at 120 Hz for 2 s. At t = 0.1, ..., 1.0 s:
+//   fusion   track 7 on person 1, 20 mm off; track 8 on person 2, 60 mm off, for the first
+//            five frames only; a ghost track 9 at x = 10 m in the third frame
+//   xtion1   user 1 on person 1, 30 mm off; user 2 on person 2, 10 mm off
+//   xtion2   user 5 on person 1, 10 mm off; nobody else
+core::Skeleton personAt(int person, double dy) {
+  return eval::test::shifted(eval::test::tPose(),
+                             Eigen::Vector3d(person == 1 ? 0.0 : 3.0, dy, 0.0));
+}
+
+EvaluationSession twoPeopleSession(const EvaluationOptions& options) {
+  EvaluationSession session(options);
+  for (int i = 0; i <= 240; ++i) {
+    session.addTruth(i / 120.0, std::vector<IdentifiedSkeleton>{{1, personAt(1, 0.0)},
+                                                                {2, personAt(2, 0.0)}});
+  }
+  for (int f = 1; f <= 10; ++f) {
+    const double t = f / 10.0;
+    std::vector<IdentifiedSkeleton> fused{{7, personAt(1, 0.02)}};
+    if (f <= 5) fused.push_back({8, personAt(2, 0.06)});
+    if (f == 3) fused.push_back({9, eval::test::shifted(eval::test::tPose(), {10.0, 0.0, 0.0})});
+    session.addEstimates("fusion", false, t, fused);
+    session.addEstimates("xtion1", true, t, {{1, personAt(1, 0.03)}, {2, personAt(2, 0.01)}});
+    session.addEstimates("xtion2", true, t, {{5, personAt(1, 0.01)}});
+  }
+  return session;
+}
+
+const eval::PersonReport& personOf(const eval::ReportRow& row, int person) {
+  for (const auto& p : row.people) {
+    if (p.person == person) return p;
+  }
+  throw std::runtime_error("no person " + std::to_string(person) + " in " + row.name);
+}
+
+}  // namespace
+
+TEST(EvaluationSession, SeveralPeopleArePerPersonRowsAgainstAHandComputation) {
+  EvaluationOptions options;
+  options.fixed_latency = 0.0;
+  const eval::EvaluationResult result = twoPeopleSession(options).result();
+  ASSERT_EQ(result.rows.size(), 4u);  // xtion1, xtion2, best_sensor, fusion
+  EXPECT_EQ(result.frames, 10);
+  const eval::ReportRow& fused = row(result, "fusion");
+  ASSERT_EQ(fused.people.size(), 2u);
+  // Person 1: every joint 20 mm off. Person 2: 60 mm off in 5 frames, missed in 5.
+  const eval::AccuracyFigures& one = personOf(fused, 1).summary.overall;
+  const eval::AccuracyFigures& two = personOf(fused, 2).summary.overall;
+  EXPECT_NEAR(one.mpjpe, 0.02, 1e-9);
+  EXPECT_DOUBLE_EQ(one.within[0], 1.0);
+  EXPECT_EQ(one.misses, 0);
+  EXPECT_NEAR(two.mpjpe, 0.06, 1e-9);
+  EXPECT_DOUBLE_EQ(two.within[0], 0.0);
+  EXPECT_DOUBLE_EQ(two.within[1], 0.5);
+  EXPECT_EQ(two.misses, 75);
+  // Overall: both people's 300 truth joints pooled; the ghost changes no accuracy figure.
+  const eval::AccuracyFigures& all = fused.summary.overall;
+  EXPECT_EQ(all.count, 300);
+  EXPECT_EQ(all.misses, 75);
+  EXPECT_DOUBLE_EQ(all.within[0], 0.5);
+  EXPECT_DOUBLE_EQ(all.within[1], 0.75);
+  EXPECT_NEAR(all.mpjpe, (150 * 0.02 + 75 * 0.06) / 225, 1e-9);
+  // Tracking: GT 20, TP 15, FN 5, FP 1 (the ghost), no switch: MOTA = 1 - 6 / 20; IDTP 15 of
+  // 20 truth and 16 estimates: IDF1 = 30 / 36.
+  ASSERT_TRUE(fused.tracking.has_value());
+  EXPECT_EQ(fused.tracking->truth_count, 20);
+  EXPECT_EQ(fused.tracking->matches, 15);
+  EXPECT_EQ(fused.tracking->misses, 5);
+  EXPECT_EQ(fused.tracking->false_positives, 1);
+  EXPECT_EQ(fused.tracking->false_tracks, 1);
+  EXPECT_EQ(fused.tracking->id_switches, 0);
+  EXPECT_DOUBLE_EQ(fused.tracking->mota, 0.7);
+  EXPECT_DOUBLE_EQ(fused.tracking->idf1, 30.0 / 36.0);
+  EXPECT_EQ(personOf(fused, 2).tracking->identity, 8);
+
+  // The oracle per person, from the users matched to that person: person 1 is xtion2's
+  // (10 mm, not xtion1's 30), person 2 xtion1's (10 mm; xtion2 does not see them).
+  const eval::ReportRow& best = row(result, "best_sensor");
+  EXPECT_FALSE(best.tracking.has_value());
+  EXPECT_NEAR(personOf(best, 1).summary.overall.mpjpe, 0.01, 1e-9);
+  EXPECT_NEAR(personOf(best, 2).summary.overall.mpjpe, 0.01, 1e-9);
+  EXPECT_EQ(best.summary.overall.misses, 0);
+  // A sensor's users are tracks too: xtion2 misses person 2 throughout.
+  const eval::ReportRow& second = row(result, "xtion2");
+  EXPECT_EQ(personOf(second, 2).summary.overall.misses, 150);
+  EXPECT_DOUBLE_EQ(second.tracking->mota, 0.5);
+  EXPECT_NEAR(personOf(row(result, "xtion1"), 1).summary.overall.mpjpe, 0.03, 1e-9);
+  // Common joints against the oracle, per person and pooled.
+  ASSERT_TRUE(personOf(fused, 2).common.has_value());
+  EXPECT_EQ(personOf(fused, 2).common->count, 75);
+  EXPECT_NEAR(personOf(fused, 2).common->mpjpe, 0.06, 1e-9);
+  EXPECT_NEAR(personOf(fused, 2).common->reference_mpjpe, 0.01, 1e-9);
+  EXPECT_EQ(fused.common->count, 225);
+  EXPECT_NEAR(fused.common->mpjpe, (150 * 0.02 + 75 * 0.06) / 225, 1e-9);
+  EXPECT_NEAR(fused.common->reference_mpjpe, 0.01, 1e-9);
+}
+
+TEST(EvaluationSession, ASkeletonBeyondTheGateIsAFalsePositiveAndThePersonMissed) {
+  EvaluationOptions options;
+  options.fixed_latency = 0.0;
+  const auto session = [&options]() {
+    EvaluationSession s(options);
+    for (int i = 0; i <= 120; ++i) s.addTruth(i / 120.0, eval::test::tPose());
+    const core::Skeleton far = eval::test::shifted(eval::test::tPose(), {0.0, 0.6, 0.0});
+    for (int f = 1; f <= 5; ++f) s.addEstimate("fusion", false, f / 10.0, &far);
+    return s.result();
+  };
+  const eval::EvaluationResult gated = session();
+  const eval::ReportRow& fused = row(gated, "fusion");
+  EXPECT_TRUE(fused.people.empty());  // one person: no per-person section
+  EXPECT_EQ(fused.summary.overall.misses, 75);
+  EXPECT_TRUE(std::isnan(fused.summary.overall.mpjpe));
+  EXPECT_EQ(fused.tracking->false_positives, 5);
+  EXPECT_EQ(fused.tracking->false_tracks, 1);
+  EXPECT_DOUBLE_EQ(fused.tracking->mota, -1.0);  // 1 - (5 + 5) / 5
+  options.match_gate = 1.0;  // wide enough: scored as before, 600 mm off
+  const eval::EvaluationResult wide = session();
+  EXPECT_NEAR(row(wide, "fusion").summary.overall.mpjpe, 0.6, 1e-9);
+  EXPECT_EQ(row(wide, "fusion").tracking->matches, 5);
+  options.match_gate = 0.0;
+  EXPECT_THROW(EvaluationSession{options}, std::invalid_argument);
+}
+
+TEST(EvaluationSession, AnEmptyTruthSampleMeansNobodyThereSoEveryTrackIsFalse) {
+  EvaluationOptions options;
+  options.fixed_latency = 0.0;
+  EvaluationSession session(options);
+  for (int i = 0; i <= 120; ++i) session.addTruth(i / 120.0, std::vector<IdentifiedSkeleton>{});
+  const core::Skeleton someone = eval::test::tPose();
+  for (int f = 1; f <= 4; ++f) session.addEstimate("fusion", false, f / 10.0, &someone);
+  const eval::ReportRow fused = row(session.result(), "fusion");
+  EXPECT_EQ(fused.tracking->frames, 4);
+  EXPECT_EQ(fused.tracking->truth_count, 0);
+  EXPECT_EQ(fused.tracking->false_positives, 4);
+  EXPECT_TRUE(std::isnan(fused.tracking->mota));
+  EXPECT_EQ(fused.summary.overall.count, 0);
 }

@@ -82,6 +82,8 @@ class AccuracyAccumulator {
   const AccuracyOptions& options() const { return options_; }
 
  private:
+  friend AccuracySummary pooledSummary(const std::vector<AccuracyAccumulator>& parts);
+
   struct RunningVariance {  // Welford's update, stable over long runs
     long count = 0;
     double mean = 0.0;
@@ -108,5 +110,12 @@ class AccuracyAccumulator {
   std::vector<StampedEstimate> previous_;  // the last (up to) two estimates, oldest first
   std::vector<RunningVariance> bone_lengths_;  // one per core::skeletonBones()
 };
+
+// The figures of several accumulators' frames together (one per person of a row): errors,
+// misses, swaps and jitter samples pooled (a jitter triple never spans two accumulators); each
+// bone's spread pooled within the accumulators (the squared deviations from each one's own
+// mean, over the total count), so that two people's different bone lengths are not counted as
+// instability. One accumulator: exactly its summary(); none: the summary of nothing.
+AccuracySummary pooledSummary(const std::vector<AccuracyAccumulator>& parts);
 
 }  // namespace skeleton_fusion::eval

@@ -10,6 +10,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "skeleton_fusion/eval/scored_frame.h"
@@ -27,5 +28,11 @@ struct CommonJointsFigures {
 // Frames in any order. Throws std::invalid_argument for a max_gap that is negative or not finite.
 CommonJointsFigures commonJoints(std::vector<ScoredFrame> row, std::vector<ScoredFrame> reference,
                                  const std::string& reference_name, double max_gap);
+
+// Several people's frames (first the row's, second the reference's, per person): frames paired
+// within each person as above, the counts and sums pooled over the people.
+CommonJointsFigures commonJoints(
+    const std::vector<std::pair<std::vector<ScoredFrame>, std::vector<ScoredFrame>>>& people,
+    const std::string& reference_name, double max_gap);
 
 }  // namespace skeleton_fusion::eval

@@ -14,25 +14,47 @@
 #include "skeleton_fusion/eval/accuracy_metrics.h"
 #include "skeleton_fusion/eval/common_joints.h"
 #include "skeleton_fusion/eval/labelling_recovery.h"
+#include "skeleton_fusion/eval/tracking_metrics.h"
 
 namespace skeleton_fusion::eval {
 
+// A row's figures for one ground-truth person (several people in the truth).
+struct PersonReport {
+  int person = 0;  // the truth's user_id
+  AccuracySummary summary;
+  std::optional<CommonJointsFigures> common;
+  std::optional<LabellingRecovery> labelling;
+  std::optional<PersonTracking> tracking;
+};
+
 struct ReportRow {
   std::string name;
-  AccuracySummary summary;
+  AccuracySummary summary;  // every person's frames pooled (accuracy_metrics.h's pooledSummary)
   // Against the reference row (best_sensor) over the joints both estimated; empty for the
   // reference itself and when there is none.
   std::optional<CommonJointsFigures> common;
   // Time to correct labelling (labelling_recovery.h); empty for the sensors' rows.
   std::optional<LabellingRecovery> labelling;
+  // Multi-object tracking figures (tracking_metrics.h); empty for best_sensor.
+  std::optional<TrackingFigures> tracking;
+  // Per person, in id order; empty when the truth has one person.
+  std::vector<PersonReport> people;
 };
 
 // Header, then one line per row (overall figures), columns aligned:
 // name, within 50/100/150/200 mm (%), missed (% of truth joints without estimate), MPJPE,
 // common-joint MPJPE of the row and of the reference over the same joints, median, p95, max
 // (mm), swaps, labelling episodes, their median and max duration (s), jitter (m/s^2), bone
-// std (mm). A row without common or labelling figures shows "-" there.
+// std (mm). A row without common or labelling figures shows "-" there. Rows with people: then,
+// per person, the same line for each row that has that person, named "<row> (person N)".
 std::string reportTable(const std::vector<ReportRow>& rows);
+
+// The tracking figures of the rows that have them (empty text when none does), columns aligned:
+// name, frames, people (GT, person-frames), matched (TP), missed% (FN / GT), false positives
+// (FP), tracks, false tracks, identity switches, fragmentations, MOTA %, MOTP (mm), IDF1, IDP,
+// IDR (%). Rows with people: then per person "<row> (person N)" with its present frames,
+// matched, missed%, switches, fragmentations and, as `identity`, the track IDF1 gave it.
+std::string trackingTable(const std::vector<ReportRow>& rows);
 
 // {"rows": [{"name": ..., "within_mm": {"50": f, "100": f, "150": f, "200": f},
 //   "mpjpe_mm": x, "median_mm": x, "p95_mm": x, "max_mm": x, "swaps": n, "jitter": x,
@@ -42,6 +64,14 @@ std::string reportTable(const std::vector<ReportRow>& rows);
 //              "reference_mpjpe_mm": x} or null,
 //   "labelling": {"swapped_frames": n, "swapped_with_correct_sensor": n, "episodes": n,
 //                 "unresolved": n, "median_s": x, "max_s": x, "durations_s": [x, ...]} or null
+//   "tracking": {"frames": n, "truth_count": n, "estimate_count": n, "matches": n,
+//                "misses": n, "false_positives": n, "id_switches": n, "fragmentations": n,
+//                "tracks": n, "false_tracks": n, "id_true_positives": n, "mota": x,
+//                "motp_mm": x, "idf1": x, "idp": x, "idr": x}     only when the row has them,
+//   "people": [{"person": id, the row's keys but name, per_joint, tracking and people,
+//               "tracking": {"present": n, "matched": n, "missed": n, "id_switches": n,
+//                            "fragmentations": n, "identity": id or null,
+//                            "identity_frames": n} or null}, ...]  only when there are people
 //  }, ...], "latency_s": x, "frames": n}
 // latency_s may be NaN (not estimated): null.
 std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames);
@@ -49,6 +79,12 @@ std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, lon
 // Header line, then per row one line with joint "all" and one per joint (in joint order):
 // name,joint,within_50,within_100,within_150,within_200,mpjpe_mm,median_mm,p95_mm,max_mm,
 // swaps,jitter,bone_std_mm,count,misses
+// When some row has tracking figures or people (as evaluate's and the node's rows do), each line
+// has 16 more columns: person ("all", or the person's id on the lines of one person: joint
+// "all" only, after the row's lines), then frames,truth_count,estimate_count,matches,misses_mot,
+// false_positives,id_switches,fragmentations,tracks,false_tracks,mota,motp_mm,idf1,idp,idr,
+// given on the row's "all" line (a person's line: its present frames as truth_count, matches,
+// misses_mot, id_switches, fragmentations), empty elsewhere.
 // A name holding a comma, quote or line break is quoted (RFC 4180).
 std::string reportCsv(const std::vector<ReportRow>& rows);
 

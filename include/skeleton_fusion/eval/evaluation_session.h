@@ -2,6 +2,18 @@
 // each fusion method) in, one report row per stream plus the oracle "best sensor" out. Shared
 // by the offline `evaluate` tool and the live evaluation node, so both compute the same rows.
 //
+// Several people: the truth gives each person present at an instant, by a stable id; a stream
+// gives at each of its frames its skeletons, each with its own id (a fusion track's id, a
+// sensor's user label). In each frame of a stream the skeletons are matched to the people
+// present (tracking_metrics.h: MPJPE over common joints, gated by match_gate, CLEAR MOT's
+// matching), and each person is scored on its matched skeleton, or as a miss. A skeleton
+// matched to nobody changes no accuracy figure; it is a false positive of the tracking figures.
+// The oracle best_sensor takes, per instant and person, the sensor skeleton nearest that person
+// among those matched to them. The truth covers an instant when it has samples (with or
+// without people) around it no more than truth_max_gap apart; instants it does not cover are
+// not scored. With one person and one skeleton per frame within the gate, this is exactly
+// the single-person evaluation.
+//
 // Estimates are kept until result(): the constant latency between the estimate and MoCap
 // clocks must be known before any frame is scored. It is estimated from the sensors' raw
 // skeletons (a fusion method's own lag is part of its error, not of the clocks' offset), or
@@ -17,6 +29,7 @@
 #include "skeleton_fusion/eval/evaluation_report.h"
 #include "skeleton_fusion/eval/latency_search.h"
 #include "skeleton_fusion/eval/scored_frame.h"
+#include "skeleton_fusion/eval/tracking_metrics.h"
 #include "skeleton_fusion/eval/truth_track.h"
 
 namespace skeleton_fusion::eval {
@@ -28,6 +41,14 @@ struct EvaluationOptions {
   double truth_max_gap = 0.1;  // s; the truth is not interpolated over longer gaps
   AccuracyOptions accuracy;
   size_t max_estimates_per_stream = 30 * 60 * 60;  // an hour at 30 Hz; older ones are dropped
+  // m: a skeleton farther than this (MPJPE over common joints) from a person is not theirs.
+  double match_gate = kDefaultMatchGate;
+};
+
+// A skeleton with its id: a ground-truth person's, a fusion track's or a sensor's user label.
+struct IdentifiedSkeleton {
+  int id = 0;
+  core::Skeleton skeleton;
 };
 
 struct EvaluationResult {
@@ -49,35 +70,67 @@ class EvaluationSession {
   // Fixes a stream's place among the rows before its first estimate (otherwise: sensors in
   // name order, the others in the order first seen).
   void declareStream(const std::string& stream, bool is_sensor);
+  // The people present at `stamp` (none: nobody is); ids distinct (a repeated id: the first).
+  // A stamp before the newest truth sample (a bag looping) clears the truth of every person.
+  void addTruth(double stamp, const std::vector<IdentifiedSkeleton>& people);
+  // One person, id 1.
   void addTruth(double stamp, const core::Skeleton& truth);
-  // `skeleton` null: the stream gave no estimate at that instant (a miss). A sensor stream's
-  // rows take part in best_sensor and in the latency estimate.
+  // The stream's skeletons at `stamp`; none: no estimate (every person present is missed). A
+  // sensor stream's rows take part in best_sensor and in the latency estimate.
+  void addEstimates(const std::string& stream, bool is_sensor, double stamp,
+                    const std::vector<IdentifiedSkeleton>& skeletons);
+  // One skeleton (id 0), or none when `skeleton` is null.
   void addEstimate(const std::string& stream, bool is_sensor, double stamp,
                    const core::Skeleton* skeleton);
 
   EvaluationResult result() const;
-  long truthSamples() const { return static_cast<long>(truth_.size()); }
-  long truthResets() const { return truth_.resets(); }
+  // Truth samples with at least one person.
+  long truthSamples() const { return truth_samples_; }
+  long truthResets() const { return coverage_.resets(); }
 
  private:
   struct Estimate {
     double stamp;
-    bool present;
-    core::Skeleton skeleton;
+    std::vector<IdentifiedSkeleton> skeletons;
   };
   struct Stream {
     std::string name;
     bool is_sensor;
     std::vector<Estimate> estimates;
   };
+  // The people present at a stamp, in id order, with their truth there.
+  struct PresentPeople {
+    std::vector<int> ids;
+    std::vector<core::Skeleton> truths;
+  };
+  // A row's scoring, per person (by id): accumulators and frames as scored.
+  struct PersonScore {
+    AccuracyAccumulator accuracy;
+    std::vector<ScoredFrame> frames;
+  };
+  struct StreamScore {
+    std::map<int, PersonScore> people;
+    std::optional<TrackingAccumulator> tracking;
+    // Per estimate (sensor streams): per person present, the index of its skeleton or -1;
+    // empty for an estimate the truth does not cover.
+    std::vector<std::map<int, int>> matched;
+  };
 
   Stream& stream(const std::string& name, bool is_sensor);
+  // nullopt when the truth does not cover `stamp`.
+  std::optional<PresentPeople> presentAt(double stamp) const;
   double latency(bool* estimated) const;
-  // Also each instant's frame as scored, at the instant's stamp, into *scored.
-  ReportRow bestSensorRow(double latency, long* frames, std::vector<ScoredFrame>* scored) const;
+  StreamScore scoreStream(const Stream& stream, double latency) const;
+  // Also each instant's frames as scored, per person at the instant's stamp, into *scored.
+  StreamScore bestSensorScore(double latency, const std::vector<const StreamScore*>& sensors,
+                              long* frames) const;
+  PersonScore& personScore(StreamScore* score, int person) const;
+  ReportRow row(const std::string& name, const StreamScore& score) const;
 
   EvaluationOptions options_;
-  TruthTrack truth_;
+  std::map<int, TruthTrack> truth_;  // per person
+  TruthTrack coverage_;              // every truth sample, people or none (empty skeletons)
+  long truth_samples_ = 0;
   std::vector<Stream> streams_;  // in row order
   bool declared_ = false;        // declareStream() fixed the order
   std::map<std::string, size_t> stream_index_;

@@ -33,4 +33,7 @@ LabellingRecovery labellingRecovery(std::vector<ScoredFrame> row,
                                     const std::vector<std::vector<ScoredFrame>>& sensors,
                                     double window);
 
+// Several people's recoveries together: counts summed, durations person after person.
+LabellingRecovery pooledRecovery(const std::vector<LabellingRecovery>& people);
+
 }  // namespace skeleton_fusion::eval

@@ -4,8 +4,9 @@
 //                               bag's /tf_static and /tf at its stamp; row "<sensor>"
 //   /fusion/skeletons           the fusion's main method; row "fusion"
 //   /fusion/<method>/skeletons  each extra method of fuse_bag; row "<method>"
-// plus the oracle row "best_sensor". An empty SkeletonArray is a frame without an estimate (a
-// miss); of several skeletons the one with the lowest user id is scored (one person).
+// plus the oracle row "best_sensor". Every skeleton of an array counts, with its user_id: the
+// truth's are the people present (an empty array: nobody), a stream's are matched to them per
+// frame (eval/evaluation_session.h); an empty array is a frame without an estimate.
 #pragma once
 
 #include <functional>
@@ -30,7 +31,7 @@ struct BagEvaluation {
   eval::EvaluationResult result;
   long truth_messages = 0;
   long estimate_messages = 0;
-  long no_transform = 0;  // sensor skeletons without a transform to the world frame
+  long no_transform = 0;  // sensor arrays without a transform to the world frame
 };
 
 // Throws std::exception subclasses naming the bag, topic or value at fault; std::invalid_argument

@@ -13,7 +13,10 @@
 //
 // Estimates: ~estimates (SkeletonArray topics), each a row named as evaluate names it
 // (<sensor>/skeletons -> <sensor>, fusion/skeletons -> fusion, fusion/<m>/skeletons -> <m>);
-// a sensor's skeletons are moved to the world frame through tf2 at their stamp.
+// a sensor's skeletons are moved to the world frame through tf2 at their stamp. Several
+// people: every skeleton of an array counts with its user_id (the truth's people, a stream's
+// tracks or users), matched per frame to the people within ~match_gate (0.5 m, MPJPE over the
+// joints both have; eval/evaluation_session.h), with the tracking figures of each row.
 //
 // Other parameters: ~world_frame (world), ~latency ("auto", or seconds the estimates are
 // stamped after the truth), ~latency_range (0.25 s), ~summary_period (5 s), ~json and ~csv

@@ -6,8 +6,12 @@
 
 #include <string>
 #include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/eval/evaluation_session.h"
 
 namespace skeleton_fusion {
 
@@ -15,7 +19,9 @@ namespace skeleton_fusion {
 // is not a row (the truth, mocap/..., not .../skeletons).
 std::pair<std::string, bool> evaluationRowOf(const std::string& topic, const std::string& truth_topic);
 
-// The skeleton of the person scored: the lowest user id; null when the array is empty.
-const Skeleton* firstPersonOf(const SkeletonArray& array);
+// Every skeleton of the array with its user_id (a person, a track or a sensor's user), in the
+// array's order, moved by `to_world` (null: as they are).
+std::vector<eval::IdentifiedSkeleton> identifiedSkeletonsOf(const SkeletonArray& array,
+                                                            const Eigen::Isometry3d* to_world);
 
 }  // namespace skeleton_fusion
