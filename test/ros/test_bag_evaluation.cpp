@@ -2,10 +2,12 @@
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <deque>
 
 #include "../eval/test_skeletons.h"
+#include "skeleton_fusion/eval/evaluation_report.h"
 #include "skeleton_fusion/ros/bag_evaluation.h"
 #include "skeleton_fusion/ros/bag_fusion.h"
 #include "skeleton_fusion/config/fusion_params_file.h"
@@ -206,4 +208,96 @@ TEST(BagEvaluation, AccuracyOfTheDefaultMethodDoesNotRegress) {
   EXPECT_GT(fused.within[3], oracle.within[3]);
   EXPECT_LT(fused.mpjpe, oracle.mpjpe);
   EXPECT_LT(fused.mpjpe, 0.055);
+}
+
+namespace {
+
+// Two people standing still, person 1 a T-pose at the origin, person 2 the same 3 m along x,
+// truth (user_id 1 and 2) at 120 Hz for 2 s. At t = 0.1, ..., 1.0 s the fusion has track 1 on
+// person 1 (20 mm off) and person 2 on track 2 (40 mm off) for the first four frames, then on
+// a new track 3: one identity switch. xtion1 sees both (users 4 and 6, 10 mm off) in its own
+// frame, 1 m along x from the world (the bag's /tf_static).
+std::string twoPeopleBag() {
+  const std::string path = testing::TempDir() + "bag_evaluation_two_people.bag";
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  const auto person = [](int id, double dy, double dx = 0.0) {
+    return sf::eval::test::shifted(sf::eval::test::tPose(),
+                                   Eigen::Vector3d((id == 1 ? 0.0 : 3.0) + dx, dy, 0.0));
+  };
+  tf2_msgs::TFMessage tf;
+  geometry_msgs::TransformStamped sensor;
+  sensor.header.stamp = ros::Time(0.01);
+  sensor.header.frame_id = "world";
+  sensor.child_frame_id = "xtion1_depth_optical_frame";
+  sensor.transform.translation.x = 1.0;
+  sensor.transform.rotation.w = 1.0;
+  tf.transforms.push_back(sensor);
+  bag.write("/tf_static", ros::Time(0.01), tf);
+  for (int i = 1; i <= 240; ++i) {
+    sf::SkeletonArray truth;
+    truth.header.stamp = ros::Time(i / 120.0);
+    truth.header.frame_id = "world";
+    truth.skeletons = {sf::toMsg(person(1, 0.0), 1), sf::toMsg(person(2, 0.0), 2)};
+    bag.write("/mocap/skeletons", truth.header.stamp, truth);
+  }
+  for (int f = 1; f <= 10; ++f) {
+    sf::SkeletonArray fused;
+    fused.header.stamp = ros::Time(f / 10.0);
+    fused.header.frame_id = "world";
+    fused.skeletons = {sf::toMsg(person(1, 0.02), 1), sf::toMsg(person(2, 0.04), f <= 4 ? 2 : 3)};
+    bag.write("/fusion/skeletons", fused.header.stamp, fused);
+    sf::SkeletonArray seen;
+    seen.header.stamp = fused.header.stamp;
+    seen.header.frame_id = "xtion1_depth_optical_frame";
+    seen.skeletons = {sf::toMsg(person(2, 0.01, -1.0), 6), sf::toMsg(person(1, 0.01, -1.0), 4)};
+    bag.write("/xtion1/skeletons", seen.header.stamp, seen);
+  }
+  return path;
+}
+
+const sf::eval::PersonReport& personOf(const sf::eval::ReportRow& row, int id) {
+  for (const auto& person : row.people) {
+    if (person.person == id) return person;
+  }
+  throw std::runtime_error("no person " + std::to_string(id) + " in " + row.name);
+}
+
+}  // namespace
+
+TEST(BagEvaluation, TwoPeopleAreMatchedPerFrameAndTheIdentitySwitchIsCounted) {
+  sf::BagEvaluationOptions options;
+  options.bag = twoPeopleBag();
+  options.evaluation.fixed_latency = 0.0;
+  const sf::BagEvaluation evaluation = sf::evaluateBag(options);
+  EXPECT_EQ(evaluation.no_transform, 0);
+  const sf::eval::EvaluationResult& result = evaluation.result;
+  const sf::eval::ReportRow& fused = row(result, "fusion");
+  ASSERT_EQ(fused.people.size(), 2u);
+  EXPECT_NEAR(personOf(fused, 1).summary.overall.mpjpe, 0.02, 1e-9);
+  EXPECT_NEAR(personOf(fused, 2).summary.overall.mpjpe, 0.04, 1e-9);
+  EXPECT_NEAR(fused.summary.overall.mpjpe, 0.03, 1e-9);
+  ASSERT_TRUE(fused.tracking.has_value());
+  EXPECT_EQ(fused.tracking->truth_count, 20);
+  EXPECT_EQ(fused.tracking->id_switches, 1);
+  EXPECT_EQ(personOf(fused, 2).tracking->id_switches, 1);
+  EXPECT_DOUBLE_EQ(fused.tracking->mota, 0.95);  // 1 - 1 / 20
+  // IDTP: person 1 with track 1 (10 frames), person 2 with track 3 (6 of its 10).
+  EXPECT_DOUBLE_EQ(fused.tracking->idf1, 32.0 / 40.0);
+  EXPECT_EQ(personOf(fused, 2).tracking->identity, 3);
+  // The sensor's users, moved to the world through /tf_static, each matched to its person.
+  const sf::eval::ReportRow& sensor = row(result, "xtion1");
+  EXPECT_NEAR(personOf(sensor, 1).summary.overall.mpjpe, 0.01, 1e-9);
+  EXPECT_NEAR(personOf(sensor, 2).summary.overall.mpjpe, 0.01, 1e-9);
+  EXPECT_EQ(sensor.tracking->id_switches, 0);
+  EXPECT_DOUBLE_EQ(sensor.tracking->mota, 1.0);
+  EXPECT_NEAR(personOf(row(result, "best_sensor"), 2).summary.overall.mpjpe, 0.01, 1e-9);
+  EXPECT_NEAR(personOf(fused, 2).common->reference_mpjpe, 0.01, 1e-9);
+  // The report shows both people and the switch.
+  const std::string table = sf::eval::reportTable(result.rows);
+  EXPECT_TRUE(contains(table, "fusion (person 2)")) << table;
+  const std::string tracking = sf::eval::trackingTable(result.rows);
+  EXPECT_TRUE(contains(tracking, "fusion (person 2)")) << tracking;
+  const std::string json = sf::eval::reportJson(result.rows, result.latency, result.frames);
+  EXPECT_TRUE(contains(json, "\"id_switches\": 1, \"fragmentations\": 0, \"tracks\": 3")) << json;
+  EXPECT_TRUE(contains(json, "\"people\": [{\"person\": 1, ")) << json;
 }

@@ -19,8 +19,8 @@
 // joints both have; eval/evaluation_session.h), with the tracking figures of each row.
 //
 // Other parameters: ~world_frame (world), ~latency ("auto", or seconds the estimates are
-// stamped after the truth), ~latency_range (0.25 s), ~summary_period (5 s), ~json and ~csv
-// (files rewritten at each summary; empty: none).
+// stamped after the truth), ~latency_range (0.25 s), ~match_gate (0.5 m, above),
+// ~summary_period (5 s), ~json and ~csv (files rewritten at each summary; empty: none).
 // Publishes evaluation/summary (std_msgs/String, latched): the JSON report.
 #pragma once
 
