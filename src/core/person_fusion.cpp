@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <opencv2/core.hpp>
+
 namespace skeleton_fusion::core {
 
 namespace {
@@ -11,9 +13,9 @@ namespace {
 constexpr double kNearestTracked = 0.5;
 constexpr double kFarthestTracked = 4.5;
 
-// Sets every pixel of `from` in `into` (same size).
-void addPixels(const BinaryMask& from, BinaryMask* into) {
-  for (size_t i = 0; i < from.pixels.size(); ++i) into->pixels[i] |= from.pixels[i];
+// OpenCV's view of a mask's pixels (no copy).
+cv::Mat pixelsOf(const BinaryMask& mask) {
+  return cv::Mat(mask.height, mask.width, CV_8UC1, const_cast<uint8_t*>(mask.pixels.data()));
 }
 
 }  // namespace
@@ -31,6 +33,8 @@ std::vector<PersonEstimate> PersonFusion::process(double stamp,
   has_last_stamp_ = true;
 
   for (Track& track : tracks_) track.user_of_sensor.resize(frames.size(), 0);
+  everyone_.resize(frames.size());
+  for (size_t s = 0; s < frames.size(); ++s) everyonesPixels(frames[s], &everyone_[s]);
   associate(frames, &claims_);
   startTracks(stamp, frames, &claims_);
 
@@ -179,14 +183,30 @@ void PersonFusion::inputFor(int track_index, const SensorFrame& frame, int senso
   input->has_skeleton = claims[mine] == track_index;
   if (input->has_skeleton) input->skeleton = user.skeleton;
   input->mask = user.mask;
-  if (user.mask.empty()) return;
-  for (size_t u = 0; u < frame.users.size(); ++u) {
-    const BinaryMask& other = frame.users[u].mask;
-    if (static_cast<int>(u) == mine || other.width != user.mask.width || other.height != user.mask.height) {
-      continue;
+  // The others' pixels: everybody's but this user's (a subset of everybody's).
+  const BinaryMask& everyone = everyone_[sensor];
+  int masks = 0;
+  for (const SensorUser& other : frame.users) masks += other.mask.empty() ? 0 : 1;
+  if (masks < 2 || user.mask.empty() || everyone.width != user.mask.width ||
+      everyone.height != user.mask.height) {
+    return;
+  }
+  input->occluders = BinaryMask(everyone.width, everyone.height);
+  cv::Mat occluders = pixelsOf(input->occluders);
+  cv::bitwise_xor(pixelsOf(everyone), pixelsOf(user.mask), occluders);
+}
+
+void PersonFusion::everyonesPixels(const SensorFrame& frame, BinaryMask* everyone) {
+  *everyone = BinaryMask();
+  if (!frame.present) return;
+  for (const SensorUser& user : frame.users) {
+    if (user.mask.empty()) continue;
+    if (everyone->empty()) {
+      *everyone = user.mask;
+    } else if (user.mask.width == everyone->width && user.mask.height == everyone->height) {
+      cv::Mat pixels = pixelsOf(*everyone);
+      cv::bitwise_or(pixels, pixelsOf(user.mask), pixels);
     }
-    if (input->occluders.empty()) input->occluders = BinaryMask(user.mask.width, user.mask.height);
-    addPixels(other, &input->occluders);
   }
 }
 

@@ -64,6 +64,12 @@ void BM_SeveralPeopleFrame(benchmark::State& state) {
   long index = 0;
   size_t tracks = 0;
   for (auto _ : state) {
+    if (index > 0 && index % frames.size() == 0) {
+      // The recording starts again elsewhere: new people, not a jump of the old ones.
+      state.PauseTiming();
+      fusion.reset();
+      state.ResumeTiming();
+    }
     const double stamp = index / 30.0;
     const auto estimates = fusion.process(stamp, frames[index % frames.size()]);
     tracks = estimates.size();

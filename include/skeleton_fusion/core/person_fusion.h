@@ -70,6 +70,8 @@ class PersonFusion {
   void inputFor(int track, const SensorFrame& frame, int sensor,
                 const std::vector<int>& claims, SensorInput* input);
   void endTrack(size_t index);
+  // The union of every user's mask of the frame (empty when none has one).
+  static void everyonesPixels(const SensorFrame& frame, BinaryMask* everyone);
 
   FusionParams params_;
   std::vector<Track> tracks_;
@@ -82,6 +84,7 @@ class PersonFusion {
 
   // Per-frame scratch.
   std::vector<std::vector<int>> claims_;
+  std::vector<BinaryMask> everyone_;  // per sensor, everybody's pixels
   std::vector<SensorInput> inputs_;
 };
 
