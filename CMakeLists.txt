@@ -91,6 +91,7 @@ add_library(skeleton_fusion_sim
   src/sim/stepping_gait.cpp
   src/sim/procedural_motion.cpp
   src/sim/motion_source.cpp
+  src/sim/scene.cpp
   src/sim/simulation_spec.cpp)
 target_link_libraries(skeleton_fusion_sim skeleton_fusion_core ${YAML_CPP_LIBRARIES})
 

@@ -29,31 +29,46 @@ std::string packageFile(const std::string& relative) {
   return (fs::path(root) / relative).string();
 }
 
-std::string errorModelFile(const std::string& file_or_profile) {
+namespace {
+// A package file named by file or by name: a value without '/' and not ending in .yaml names
+// config/<prefix>_NAME.yaml (`default_name`, if not empty, names config/<prefix>.yaml);
+// anything else is a file, returned as given. `kind` ("error model profile") for the message.
+std::string namedConfigFile(const std::string& file_or_name, const std::string& prefix,
+                            const std::string& default_name, const std::string& kind) {
   const std::string suffix = ".yaml";
-  const bool is_file = file_or_profile.find('/') != std::string::npos ||
-                       (file_or_profile.size() >= suffix.size() &&
-                        file_or_profile.compare(file_or_profile.size() - suffix.size(),
-                                                suffix.size(), suffix) == 0);
-  if (is_file) return file_or_profile;
-  const std::string prefix = "nite_error_model";
-  const std::string relative = "config/" + prefix +
-                               (file_or_profile == "default" ? "" : "_" + file_or_profile) + suffix;
+  const bool is_file = file_or_name.find('/') != std::string::npos ||
+                       (file_or_name.size() >= suffix.size() &&
+                        file_or_name.compare(file_or_name.size() - suffix.size(),
+                                             suffix.size(), suffix) == 0);
+  if (is_file) return file_or_name;
+  const bool is_default = !default_name.empty() && file_or_name == default_name;
+  const std::string relative = "config/" + prefix + (is_default ? "" : "_" + file_or_name) + suffix;
   const std::string path = packageFile(relative);
   if (fs::exists(path)) return path;
-  std::vector<std::string> profiles{"default"};
+  std::vector<std::string> names;
+  if (!default_name.empty()) names.push_back(default_name);
+  const size_t first_named = names.size();
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path(), error)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind(prefix + "_", 0) == 0 && entry.path().extension() == suffix) {
-      profiles.push_back(name.substr(prefix.size() + 1, name.size() - prefix.size() - 1 - suffix.size()));
+      names.push_back(name.substr(prefix.size() + 1, name.size() - prefix.size() - 1 - suffix.size()));
     }
   }
-  std::sort(profiles.begin() + 1, profiles.end());
+  std::sort(names.begin() + first_named, names.end());
   std::string known;
-  for (const std::string& profile : profiles) known += (known.empty() ? "" : ", ") + profile;
-  throw std::runtime_error("no error model profile '" + file_or_profile + "' (no " + path +
-                           "); the package's profiles: " + known + ", or name a .yaml file");
+  for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+  throw std::runtime_error("no " + kind + " '" + file_or_name + "' (no " + path + "); the package's " +
+                           kind + "s: " + known + ", or name a .yaml file");
+}
+}  // namespace
+
+std::string errorModelFile(const std::string& file_or_profile) {
+  return namedConfigFile(file_or_profile, "nite_error_model", "default", "error model profile");
+}
+
+std::string sceneFile(const std::string& file_or_name) {
+  return namedConfigFile(file_or_name, "scene", "", "scene");
 }
 
 std::string packageExecutable(const std::string& name) {

@@ -18,7 +18,6 @@ SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
   }
   sim::RigSimulator simulator = sim::makeSimulator(options.simulation);
   const sim::RigConfig& rig = simulator.rig();
-  const sim::Motion& motion = simulator.motion();
   const bool depth = options.simulation.depth_images;
 
   rosbag::Bag bag(options.output, rosbag::bagmode::Write);
@@ -29,8 +28,9 @@ SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
   bag.write("/tf_static", simulationTime(0.0), tf_static, latchedTfStaticHeader());
 
   SimulationBagSummary summary;
-  summary.motion_name = motion.name;
-  summary.duration = motion.duration();
+  summary.motion_name = simulator.personCount() == 1 ? simulator.motion().name : simulator.sceneName();
+  summary.people = simulator.personCount();
+  summary.duration = simulator.duration();
   summary.sensors = static_cast<int>(rig.sensors.size());
   const long total = simulator.captureCount();
   auto writeMocapUntil = [&](double t) {
@@ -57,7 +57,7 @@ SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
     ++summary.captures;
     if (progress) progress(summary.captures, total);
   }
-  writeMocapUntil(motion.duration());
+  writeMocapUntil(simulator.duration());
   bag.close();
   return summary;
 }

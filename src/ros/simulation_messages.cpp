@@ -47,8 +47,8 @@ ros::Time simulationTime(double t) { return ros::Time(kSimulationEpoch + t); }
 SkeletonArray skeletonsMessage(const sim::SensorCapture& capture, const sim::SensorConfig& sensor) {
   SkeletonArray message;
   message.header = header(capture.stamp, sensor.opticalFrame());
-  if (capture.nite.tracked) {
-    message.skeletons.push_back(toMsg(capture.nite.skeleton, capture.nite.user_id));
+  for (const sim::NiteOutput& user : capture.users) {
+    message.skeletons.push_back(toMsg(user.skeleton, user.user_id));
   }
   return message;
 }
@@ -113,10 +113,13 @@ std::vector<geometry_msgs::TransformStamped> sensorTransforms(const sim::RigConf
   return transforms;
 }
 
-SkeletonArray mocapMessage(const core::Skeleton& truth, double t, const std::string& world_frame) {
+SkeletonArray mocapMessage(const std::vector<sim::PersonTruth>& people, double t,
+                           const std::string& world_frame) {
   SkeletonArray message;
   message.header = header(t, world_frame);
-  message.skeletons.push_back(toMsg(truth, 1));
+  for (const sim::PersonTruth& person : people) {
+    message.skeletons.push_back(toMsg(person.skeleton, mocapUserId(person.person)));
+  }
   return message;
 }
 

@@ -23,7 +23,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     : nh_(nh), pnh_(pnh), name_(name), on_refused_(std::move(on_refused)) {
   spec_.rig_file = stringParam(pnh_, "rig", "");
   spec_.errors_file = stringParam(pnh_, "errors", "");
-  spec_.motion = stringParam(pnh_, "motion", "builtin:demo");
+  spec_.motions = {stringParam(pnh_, "motion", "builtin:demo")};
+  spec_.scene_file = stringParam(pnh_, "scene", "");  // a file or a name; replaces ~motion
   seed_ = integerParam(pnh_, "seed", 1, 0, 1 << 30);
   spec_.rate = numberParam(pnh_, "rate", 0.0);
   if (spec_.rate < 0.0 || spec_.rate > 120.0) {
@@ -58,6 +59,7 @@ void SimulatorRos::start(const ros::SteadyTimerEvent&) {
   try {
     if (spec_.rig_file.empty()) spec_.rig_file = packageFile("config/rig_3_xtion.yaml");
     spec_.errors_file = errorModelFile(spec_.errors_file.empty() ? "default" : spec_.errors_file);
+    if (!spec_.scene_file.empty()) spec_.scene_file = sceneFile(spec_.scene_file);
     restart();
   } catch (const std::exception& error) {
     if (on_refused_) on_refused_(error.what());
@@ -82,9 +84,10 @@ void SimulatorRos::start(const ros::SteadyTimerEvent&) {
   sensor_markers_publisher_ =
       pnh_.advertise<visualization_msgs::MarkerArray>("sensor_markers", 2 * rig_.sensors.size());
   static_broadcaster_.sendTransform(sensorTransforms(rig_, ros::Time::now()));
-  ROS_INFO_NAMED(name_, "%s: %zu sensors from %s watching '%s' (%.1f s), seed %d, world frame %s",
-                 name_.c_str(), rig_.sensors.size(), spec_.rig_file.c_str(), simulator_->motion().name.c_str(),
-           simulator_->motion().duration(), seed_, rig_.world_frame.c_str());
+  ROS_INFO_NAMED(name_, "%s: %zu sensors from %s watching '%s' (%d people, %.1f s), seed %d, world frame %s",
+                 name_.c_str(), rig_.sensors.size(), spec_.rig_file.c_str(),
+                 simulator_->sceneName().c_str(), simulator_->personCount(), simulator_->duration(),
+                 seed_, rig_.world_frame.c_str());
   tick_timer_ = nh_.createSteadyTimer(ros::WallDuration(0.002), &SimulatorRos::tick, this);
 }
 
@@ -101,15 +104,18 @@ void SimulatorRos::restart() {
 void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
   if (!simulator_) return;
   const double elapsed = (ros::WallTime::now() - wall_origin_).toSec();
-  for (double t = mocap_index_ / mocap_rate_; t <= elapsed && t <= simulator_->motion().duration();
+  for (double t = mocap_index_ / mocap_rate_; t <= elapsed && t <= simulator_->duration();
        t = ++mocap_index_ / mocap_rate_) {
-    SkeletonArray mocap = mocapMessage(simulator_->truthAt(t), t, rig_.world_frame);
+    const std::vector<sim::PersonTruth> people = simulator_->truthAt(t);
+    SkeletonArray mocap = mocapMessage(people, t, rig_.world_frame);
     restamp(&mocap, origin_, t);
     mocap_publisher_.publish(mocap);
     if (truth_markers_publisher_.getNumSubscribers() > 0 && mocap_index_ % 4 == 0) {
       visualization_msgs::MarkerArray markers;
-      appendSkeletonMarkers(simulator_->truthAt(t), mocap.header, "mocap", 0,
-                            colour(1.0f, 1.0f, 1.0f), 0.2, &markers);
+      for (const sim::PersonTruth& person : people) {
+        appendSkeletonMarkers(person.skeleton, mocap.header, "mocap", person.person,
+                              colour(1.0f, 1.0f, 1.0f), 0.2, &markers);
+      }
       truth_markers_publisher_.publish(markers);
     }
   }
@@ -117,8 +123,8 @@ void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
     if (!has_pending_) {
       if (!simulator_->next(&pending_)) {
         if (!loop_) {
+          ROS_INFO_NAMED(name_, "%s: '%s' ended", name_.c_str(), simulator_->sceneName().c_str());
           simulator_.reset();
-          ROS_INFO_NAMED(name_, "%s: motion '%s' ended", name_.c_str(), spec_.motion.c_str());
           return;
         }
         ++laps_;
@@ -144,13 +150,15 @@ void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
     publishers.skeletons.publish(skeletons);
     publishers.user_mask.publish(mask);
     publishers.camera_info.publish(info);
-    if (sensor_markers_publisher_.getNumSubscribers() > 0 && pending_.nite.tracked) {
-      // Each sensor's raw skeleton in its own colour, in its own optical frame.
+    if (sensor_markers_publisher_.getNumSubscribers() > 0 && !pending_.users.empty()) {
+      // Each sensor's raw skeletons in its own colour, in its own optical frame.
       static const std_msgs::ColorRGBA palette[] = {colour(0.2f, 0.6f, 1.0f), colour(1.0f, 0.8f, 0.1f),
                                                     colour(0.2f, 0.9f, 0.3f), colour(0.9f, 0.3f, 0.9f)};
       visualization_msgs::MarkerArray markers;
-      appendSkeletonMarkers(pending_.nite.skeleton, skeletons.header, sensor.name, 0,
-                            palette[pending_.sensor % 4], 0.2, &markers);
+      for (size_t user = 0; user < pending_.users.size(); ++user) {
+        appendSkeletonMarkers(pending_.users[user].skeleton, skeletons.header, sensor.name,
+                              static_cast<int>(user), palette[pending_.sensor % 4], 0.2, &markers);
+      }
       sensor_markers_publisher_.publish(markers);
     }
     if (spec_.depth_images) {

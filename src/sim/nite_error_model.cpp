@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -53,6 +54,13 @@ const std::vector<ParamField>& paramFields() {
       {"side_view_band", &NiteErrorParams::side_view_band, 0.0, 90.0},
       {"collapse_confidence", &NiteErrorParams::collapse_confidence, 0.0, 1.0},
       {"reacquire_delay", &NiteErrorParams::reacquire_delay, 0.0, 60.0},
+      {"detection_delay", &NiteErrorParams::detection_delay, 0.0, 60.0},
+      {"occlusion_lost_fraction", &NiteErrorParams::occlusion_lost_fraction, 0.0, 1.0},
+      {"occlusion_lost_time", &NiteErrorParams::occlusion_lost_time, 0.0, 60.0},
+      {"merge_distance", &NiteErrorParams::merge_distance, 0.0, 2.0},
+      {"merge_rate", &NiteErrorParams::merge_rate, 0.0, 100.0},
+      {"merge_mean_duration", &NiteErrorParams::merge_mean_duration, 0.01, 600.0},
+      {"merge_blend", &NiteErrorParams::merge_blend, 0.0, 1.0},
       {"clock_offset_max", &NiteErrorParams::clock_offset_max, 0.0, 10.0},
       {"stamp_jitter", &NiteErrorParams::stamp_jitter, 0.0, 1.0},
       {"depth_noise_at_2m", &NiteErrorParams::depth_noise_at_2m, 0.0, 1.0},
@@ -175,14 +183,12 @@ NiteErrorParams loadNiteErrorParams(const std::string& path) {
 NiteErrorModel::NiteErrorModel(const NiteErrorParams& params, const core::PinholeCamera& camera,
                                double min_range, double max_range, unsigned seed,
                                unsigned run_seed)
-    : params_(params), camera_(camera), min_range_(min_range), max_range_(max_range),
+    : params_(params), camera_(camera), min_range_(min_range), max_range_(max_range), seed_(seed),
       random_(seed) {
   const std::string error = params.validationError();
   if (!error.empty()) throw std::invalid_argument("NiteErrorModel: " + error);
   std::uniform_real_distribution<double> offset(-params.clock_offset_max, params.clock_offset_max);
   clock_offset_ = offset(random_);
-  jitter_.fill(Eigen::Vector3d::Zero());
-  drift_.fill(Eigen::Vector3d::Zero());
 
   // The bias: fixed part, the part common to the run's sensors, this sensor's own part.
   std::seed_seq common_seed{run_seed, 0xb1a5u};
@@ -200,14 +206,59 @@ NiteErrorModel::NiteErrorModel(const NiteErrorParams& params, const core::Pinhol
                                       params.bias_shoulder_up);
     }
   }
-
-  std::seed_seq burst_seed{seed, 0xb0257u};
-  burst_random_.seed(burst_seed);
-  burst_end_.fill(-std::numeric_limits<double>::infinity());
-  burst_shift_.fill(Eigen::Vector3d::Zero());
+  std::seed_seq merge_seed{seed, 0x3e26eu};
+  merge_random_.seed(merge_seed);
 }
 
-bool NiteErrorModel::inBurst(int joint, double t) const { return t < burst_end_[joint]; }
+NiteErrorModel::PersonTrack& NiteErrorModel::track(int person) {
+  if (person < 0) throw std::invalid_argument("NiteErrorModel: person " + std::to_string(person));
+  while (static_cast<int>(tracks_.size()) <= person) {
+    const unsigned index = static_cast<unsigned>(tracks_.size());
+    PersonTrack fresh;
+    fresh.jitter.fill(Eigen::Vector3d::Zero());
+    fresh.drift.fill(Eigen::Vector3d::Zero());
+    std::seed_seq own_seed{seed_, 0x9e250u, index};
+    fresh.own_random.seed(own_seed);
+    // Person 0's burst stream is the one a single person's tracker always had.
+    if (index == 0) {
+      std::seed_seq burst_seed{seed_, 0xb0257u};
+      fresh.burst_random.seed(burst_seed);
+    } else {
+      std::seed_seq burst_seed{seed_, 0xb0257u, index};
+      fresh.burst_random.seed(burst_seed);
+    }
+    fresh.burst_end.fill(-std::numeric_limits<double>::infinity());
+    fresh.burst_shift.fill(Eigen::Vector3d::Zero());
+    tracks_.push_back(std::move(fresh));
+  }
+  return tracks_[person];
+}
+
+std::mt19937& NiteErrorModel::randomOf(int person) {
+  return person == 0 ? random_ : track(person).own_random;
+}
+
+uint16_t NiteErrorModel::userId(int person) const {
+  return person >= 0 && person < static_cast<int>(tracks_.size()) && tracks_[person].present
+             ? tracks_[person].user_id
+             : 0;
+}
+
+uint16_t NiteErrorModel::newUserId() {
+  // 1..255 (the user map is 8-bit), cycling, skipping the ids of the people present.
+  for (int attempt = 0; attempt < 255; ++attempt) {
+    const uint16_t id = next_user_id_;
+    next_user_id_ = next_user_id_ >= 255 ? 1 : next_user_id_ + 1;
+    bool in_use = false;
+    for (const PersonTrack& other : tracks_) in_use = in_use || (other.present && other.user_id == id);
+    if (!in_use) return id;
+  }
+  throw std::logic_error("NiteErrorModel: no free user id");
+}
+
+bool NiteErrorModel::inBurst(int joint, double t) const {
+  return !tracks_.empty() && t < tracks_[0].burst_end[joint];
+}
 
 std::array<Eigen::Vector3d, core::kJointCount> NiteErrorModel::cameraBias(
     const Skeleton& truth) const {
@@ -225,21 +276,22 @@ std::array<Eigen::Vector3d, core::kJointCount> NiteErrorModel::cameraBias(
   return result;
 }
 
-void NiteErrorModel::updateBursts(double t, double dt) {
+void NiteErrorModel::updateBursts(PersonTrack* track, double t, double dt) {
   if (params_.burst_rate <= 0.0 || dt <= 0.0) return;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> standard(0.0, 1.0);
+  std::mt19937& random = track->burst_random;
   const double onset = 1.0 - std::exp(-params_.burst_rate * dt);
   for (int joint = 0; joint < core::kJointCount; ++joint) {
-    if (!isExtremity(joint) || inBurst(joint, t)) continue;
-    if (unit(burst_random_) >= onset) continue;
+    if (!isExtremity(joint) || t < track->burst_end[joint]) continue;
+    if (unit(random) >= onset) continue;
     const double duration = params_.burst_min_duration +
-                            unit(burst_random_) * (params_.burst_max_duration - params_.burst_min_duration);
-    burst_end_[joint] = t + duration;
-    Eigen::Vector3d direction(standard(burst_random_), standard(burst_random_), standard(burst_random_));
+                            unit(random) * (params_.burst_max_duration - params_.burst_min_duration);
+    track->burst_end[joint] = t + duration;
+    Eigen::Vector3d direction(standard(random), standard(random), standard(random));
     if (direction.norm() < 1e-12) direction = Eigen::Vector3d::UnitX();
-    const double length = params_.burst_offset * (0.5 + 0.5 * unit(burst_random_));
-    burst_shift_[joint] = length * direction.normalized();
+    const double length = params_.burst_offset * (0.5 + 0.5 * unit(random));
+    track->burst_shift[joint] = length * direction.normalized();
   }
 }
 
@@ -257,38 +309,179 @@ bool NiteErrorModel::torsoInView(const Skeleton& truth) const {
          pixel.y() <= k.height - 1;
 }
 
+void NiteErrorModel::startMerges(double dt, const std::vector<PersonView>& people) {
+  // Merges in progress end when the two move apart, or at the rate 1 / merge_mean_duration.
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto torsoDistance = [&people](int a, int b) {
+    return (people[a].truth.positions[core::kTorso] - people[b].truth.positions[core::kTorso]).norm();
+  };
+  std::vector<int> view_of(tracks_.size(), -1);
+  for (size_t i = 0; i < people.size(); ++i) view_of[people[i].person] = static_cast<int>(i);
+  for (size_t p = 0; p < tracks_.size(); ++p) {
+    PersonTrack& dominant = tracks_[p];
+    if (dominant.merged_with < 0) continue;
+    const int a = view_of[p], b = view_of[dominant.merged_with];
+    const bool apart = a < 0 || b < 0 || torsoDistance(a, b) >= params_.merge_distance ||
+                       !torsoInView(people[a].truth) || !torsoInView(people[b].truth);
+    if (apart || unit(merge_random_) < 1.0 - std::exp(-dt / params_.merge_mean_duration)) {
+      if (b >= 0) tracks_[dominant.merged_with].merged_into = -1;
+      dominant.merged_with = -1;
+    }
+  }
+  if (params_.merge_rate <= 0.0 || dt <= 0.0) return;
+  const double onset = 1.0 - std::exp(-params_.merge_rate * dt);
+  for (size_t a = 0; a < people.size(); ++a) {
+    for (size_t b = a + 1; b < people.size(); ++b) {
+      PersonTrack& first = tracks_[people[a].person];
+      PersonTrack& second = tracks_[people[b].person];
+      const bool free = first.merged_with < 0 && first.merged_into < 0 && second.merged_with < 0 &&
+                        second.merged_into < 0;
+      if (!free || torsoDistance(a, b) >= params_.merge_distance) continue;
+      if (!torsoInView(people[a].truth) || !torsoInView(people[b].truth)) continue;
+      if (unit(merge_random_) >= onset) continue;
+      // The user that stays: a tracked one before one not yet tracked, else the more visible.
+      const bool first_stays = first.tracked != second.tracked
+                                   ? first.tracked
+                                   : people[a].visible_pixels >= people[b].visible_pixels;
+      const int stays = first_stays ? people[a].person : people[b].person;
+      const int absorbed = first_stays ? people[b].person : people[a].person;
+      tracks_[stays].merged_with = absorbed;
+      tracks_[absorbed].merged_into = stays;
+    }
+  }
+}
+
+void NiteErrorModel::updateTracking(double t, const PersonView& view) {
+  PersonTrack& person = tracks_[view.person];
+  // Lost out of view, when merged into another user, or when mostly hidden for a while.
+  const bool occluded = view.visible_fraction < params_.occlusion_lost_fraction;
+  if (occluded && !person.occluded) person.occluded_since = t;
+  person.occluded = occluded;
+  const bool lost = !torsoInView(view.truth) || person.merged_into >= 0 ||
+                    (occluded && t - person.occluded_since >= params_.occlusion_lost_time);
+  if (lost) {
+    if (person.tracked) {
+      person.user_id = newUserId();
+      person.delay = params_.reacquire_delay;
+    }
+    person.tracked = false;
+    person.trackable = false;
+    return;
+  }
+  if (occluded && !person.tracked) {  // too little of them to be found
+    person.trackable = false;
+    return;
+  }
+  if (!person.trackable) {
+    person.trackable = true;
+    person.trackable_since = t;
+  }
+  if (!person.tracked && t - person.trackable_since >= person.delay) person.tracked = true;
+}
+
+NiteFrame NiteErrorModel::observe(double t, const std::vector<PersonView>& people,
+                                  const DepthImage& depth) {
+  const double dt = has_frame_ ? t - last_frame_time_ : 0.0;
+  has_frame_ = true;
+  last_frame_time_ = t;
+  // People who left: their users end.
+  std::vector<bool> here(tracks_.size(), false);
+  for (const PersonView& view : people) {
+    track(view.person);
+    here.resize(tracks_.size(), false);
+    if (here[view.person]) {
+      throw std::invalid_argument("NiteErrorModel: person " + std::to_string(view.person) +
+                                  " given twice in one frame");
+    }
+    here[view.person] = true;
+  }
+  for (size_t p = 0; p < tracks_.size(); ++p) {
+    PersonTrack& gone = tracks_[p];
+    if (here[p] || !gone.present) continue;
+    if (gone.merged_with >= 0) tracks_[gone.merged_with].merged_into = -1;
+    if (gone.merged_into >= 0) tracks_[gone.merged_into].merged_with = -1;
+    gone.present = gone.tracked = gone.trackable = gone.occluded = false;
+    gone.merged_with = gone.merged_into = -1;
+    gone.user_id = 0;
+  }
+  // Newcomers get the sensor's next ids, the nearest first.
+  std::vector<const PersonView*> newcomers;
+  for (const PersonView& view : people) {
+    if (!tracks_[view.person].present) newcomers.push_back(&view);
+  }
+  std::stable_sort(newcomers.begin(), newcomers.end(), [this](const PersonView* a, const PersonView* b) {
+    return camera_.toCamera(a->truth.positions[core::kTorso]).z() <
+           camera_.toCamera(b->truth.positions[core::kTorso]).z();
+  });
+  for (const PersonView* view : newcomers) {
+    PersonTrack& person = tracks_[view->person];
+    person.present = true;
+    person.user_id = newUserId();
+    person.delay = view->present_from_start ? 0.0 : params_.detection_delay;
+  }
+
+  startMerges(dt, people);
+  for (const PersonView& view : people) updateTracking(t, view);
+
+  NiteFrame frame;
+  for (const PersonView& view : people) {
+    const PersonTrack& person = tracks_[view.person];
+    frame.labels.push_back(person.merged_into >= 0 ? tracks_[person.merged_into].user_id : person.user_id);
+  }
+  for (const PersonView& view : people) {
+    if (!tracks_[view.person].tracked) continue;
+    const int other = tracks_[view.person].merged_with;
+    const PersonView* merged = nullptr;
+    for (const PersonView& candidate : people) {
+      if (candidate.person == other) merged = &candidate;
+    }
+    Skeleton truth = view.truth;
+    if (merged != nullptr) {
+      // One skeleton for two people: the one who stays pulled towards the other.
+      for (int joint = 0; joint < core::kJointCount; ++joint) {
+        truth.positions[joint] += params_.merge_blend * (merged->truth.positions[joint] - truth.positions[joint]);
+      }
+    }
+    NiteOutput output = measure(t, view.person, truth, depth);
+    output.merged_person = merged != nullptr ? other : -1;
+    frame.users.push_back(output);
+  }
+  std::sort(frame.users.begin(), frame.users.end(),
+            [](const NiteOutput& a, const NiteOutput& b) { return a.user_id < b.user_id; });
+  return frame;
+}
+
 NiteOutput NiteErrorModel::observe(double t, const Skeleton& truth, const DepthImage& depth) {
+  PersonView view;
+  view.truth = truth;
+  const NiteFrame frame = observe(t, std::vector<PersonView>{view}, depth);
+  if (!frame.users.empty()) return frame.users.front();
+  NiteOutput untracked;
+  untracked.user_id = frame.labels.front();
+  return untracked;
+}
+
+NiteOutput NiteErrorModel::measure(double t, int person_index, const Skeleton& truth,
+                                   const DepthImage& depth) {
+  PersonTrack& person = tracks_[person_index];
+  std::mt19937& random = randomOf(person_index);
   NiteOutput output;
-  // Tracking: lost out of view; regained after a delay in view, as a new user.
-  const bool in_view = torsoInView(truth);
-  if (!in_view) {
-    if (tracked_) ++user_id_;
-    tracked_ = false;
-    in_view_ = false;
-    output.user_id = user_id_;
-    return output;
-  }
-  if (!in_view_) {
-    in_view_ = true;
-    in_view_since_ = t;
-  }
-  const bool first_sight = !tracked_ && user_id_ == 1;
-  if (!tracked_ && (first_sight || t - in_view_since_ >= params_.reacquire_delay)) tracked_ = true;
-  output.user_id = user_id_;
-  if (!tracked_) return output;
   output.tracked = true;
-  // Time since this tracker's previous tracked frame: the AR(1) coefficient and burst onsets.
-  const double dt = observed_ ? t - last_time_ : 0.0;
-  const bool first_tracked_frame = !observed_;
-  observed_ = true;
-  last_time_ = t;
-  updateBursts(t, dt);
+  output.user_id = person.user_id;
+  output.person = person_index;
+  // Time since this person's previous tracked frame: the AR(1) coefficient and burst onsets.
+  const double dt = person.observed ? t - person.last_time : 0.0;
+  const bool first_tracked_frame = !person.observed;
+  person.observed = true;
+  person.last_time = t;
+  updateBursts(&person, t, dt);
 
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> symmetric(-1.0, 1.0);
   const core::CameraIntrinsics& k = camera_.intrinsics();
 
-  // Which joints this sensor cannot see: outside the image, or behind a nearer surface.
+  // Which joints this sensor cannot see: outside the image, or behind a nearer surface (the
+  // body itself or another person).
   Skeleton camera_truth;
   for (int joint = 0; joint < core::kJointCount; ++joint) {
     camera_truth.positions[joint] = camera_.toCamera(truth.positions[joint]);
@@ -317,7 +510,7 @@ NiteOutput NiteErrorModel::observe(double t, const Skeleton& truth, const DepthI
   Skeleton measured = biased;
   for (int joint = 0; joint < core::kJointCount; ++joint) {
     if (!output.hidden[joint]) {
-      drift_[joint].setZero();
+      person.drift[joint].setZero();
       continue;
     }
     int nearest = -1;
@@ -330,7 +523,7 @@ NiteOutput NiteErrorModel::observe(double t, const Skeleton& truth, const DepthI
         nearest = other;
       }
     }
-    drift_[joint] += gaussianVector(&random_, params_.hidden_drift);
+    person.drift[joint] += gaussianVector(&random, params_.hidden_drift);
     Eigen::Vector3d estimate = biased.positions[joint];
     if (nearest >= 0) {
       estimate += params_.hidden_stick_weight * (biased.positions[nearest] - estimate);
@@ -338,7 +531,7 @@ NiteOutput NiteErrorModel::observe(double t, const Skeleton& truth, const DepthI
     if (isLimbJoint(joint) && params_.hidden_collapse_weight > 0.0) {
       estimate += params_.hidden_collapse_weight * (biased.positions[core::kTorso] - estimate);
     }
-    measured.positions[joint] = estimate + drift_[joint];
+    measured.positions[joint] = estimate + person.drift[joint];
     measured.confidences[joint] = params_.hidden_confidence;
   }
 
@@ -371,9 +564,9 @@ NiteOutput NiteErrorModel::observe(double t, const Skeleton& truth, const DepthI
   // Turned away: NiTE assumes a frontal user and may swap left and right, decided once each
   // time the person turns away from this sensor.
   const bool turned_away = angle > params_.mirror_facing_angle;
-  if (turned_away && !turned_away_) mirroring_ = unit(random_) < params_.mirror_probability;
-  turned_away_ = turned_away;
-  if (turned_away && mirroring_) {
+  if (turned_away && !person.turned_away) person.mirroring = unit(random) < params_.mirror_probability;
+  person.turned_away = turned_away;
+  if (turned_away && person.mirroring) {
     measured = core::mirrored(measured);
     output.mirrored = true;
   }
@@ -389,15 +582,15 @@ NiteOutput NiteErrorModel::observe(double t, const Skeleton& truth, const DepthI
   for (int joint = 0; joint < core::kJointCount; ++joint) {
     const double z = std::max(0.1, measured.positions[joint].z());
     const double sigma = params_.jitter_at_2m * (z / 2.0) * (z / 2.0);
-    Eigen::Vector3d step = gaussianVector(&random_, sigma);
+    Eigen::Vector3d step = gaussianVector(&random, sigma);
     step.z() *= params_.jitter_axial_ratio;
-    jitter_[joint] = rho * jitter_[joint] + innovation * step;
-    measured.positions[joint] += jitter_[joint];
-    if (unit(random_) < params_.outlier_probability) {
+    person.jitter[joint] = rho * person.jitter[joint] + innovation * step;
+    measured.positions[joint] += person.jitter[joint];
+    if (unit(random) < params_.outlier_probability) {
       measured.positions[joint] += params_.outlier_range *
-                                   Eigen::Vector3d(symmetric(random_), symmetric(random_), symmetric(random_));
+                                   Eigen::Vector3d(symmetric(random), symmetric(random), symmetric(random));
     }
-    if (inBurst(joint, t)) measured.positions[joint] += burst_shift_[joint];
+    if (t < person.burst_end[joint]) measured.positions[joint] += person.burst_shift[joint];
   }
   output.skeleton = measured;
   return output;

@@ -14,7 +14,7 @@ namespace skeleton_fusion::sim {
 
 namespace {
 const std::vector<std::string> kMotionNames = {"walk_circle", "turn_in_place", "squats",      "arms",
-                                               "bend_to_floor", "random_poses", "demo"};
+                                               "bend_to_floor", "random_poses", "demo",   "walk_line"};
 
 // --- Locomotion ------------------------------------------------------------------------------
 constexpr double kGaitStartTime = 0.5;   // s of weight shift before the first step (and settling after)
@@ -34,6 +34,7 @@ constexpr double kWalkTrunkLean = 0.05;  // rad forwards
 // m/s. Faster, the long steps of feet without toes would make the pelvis bob over 7 cm.
 constexpr double kMinWalkingSpeed = 0.5, kMaxWalkingSpeed = 1.2;
 constexpr double kMinCircleRadius = 0.5, kMaxCircleRadius = 1.5;  // m
+constexpr double kWalkLineDefaultLength = 3.0;  // m: across a 3-sensor rig's shared view
 constexpr double kTurnRate = M_PI / 3.0;   // rad/s cruising (60 deg/s)
 constexpr double kTurnStepPeriod = 0.5;    // s between the lift-offs of alternate feet
 constexpr double kDemoTurnAngle = 2.75 * M_PI;  // nominal: a full turn and three quarters, to face +x
@@ -183,16 +184,30 @@ Clip gaitClip(SteppingGaitParams params, double duration, const BodyProportions&
   return clip;
 }
 
+void requireWalkingSpeed(const std::string& name, double speed) {
+  if (!(speed >= kMinWalkingSpeed && speed <= kMaxWalkingSpeed)) {
+    throw std::invalid_argument(name + ": walking speed " + std::to_string(speed) + " m/s is not in [" +
+                                std::to_string(kMinWalkingSpeed) + ", " + std::to_string(kMaxWalkingSpeed) + "]");
+  }
+}
+
+// Steps, feet, arms and trunk of a walk at options.walking_speed.
+void setWalkingStyle(const ProceduralOptions& options, SteppingGaitParams* params) {
+  params->step_period = stepPeriodFor(options.walking_speed, options.proportions);
+  params->narrowing = kWalkNarrowing;
+  params->heel_strike = kWalkHeelStrikePerHeight * options.proportions.height();
+  params->heel_rise = kWalkHeelRisePerHeight * options.proportions.height();
+  params->arm_swing = kWalkArmSwing;
+  params->trunk_lean = kWalkTrunkLean;
+}
+
 double walkCircleDefaultDuration(const ProceduralOptions& options) {
   return 2.0 * M_PI * options.circle_radius / options.walking_speed + kWalkStartStopTime;
 }
 
 Clip walkCircle(const ProceduralOptions& options, double duration, const Stance& start) {
   const double speed = options.walking_speed, radius = options.circle_radius;
-  if (!(speed >= kMinWalkingSpeed && speed <= kMaxWalkingSpeed)) {
-    throw std::invalid_argument("walk_circle: walking speed " + std::to_string(speed) + " m/s is not in [" +
-                                std::to_string(kMinWalkingSpeed) + ", " + std::to_string(kMaxWalkingSpeed) + "]");
-  }
+  requireWalkingSpeed("walk_circle", speed);
   if (!(radius >= kMinCircleRadius && radius <= kMaxCircleRadius)) {
     throw std::invalid_argument("walk_circle: circle radius " + std::to_string(radius) + " m is not in [" +
                                 std::to_string(kMinCircleRadius) + ", " + std::to_string(kMaxCircleRadius) + "]");
@@ -211,12 +226,30 @@ Clip walkCircle(const ProceduralOptions& options, double duration, const Stance&
   };
   const double move_time = duration - (2.0 * kGaitStartTime + kGaitSettleTime);
   params.profile = CruiseProfile(speed, move_time, kCruiseRampTime);
-  params.step_period = stepPeriodFor(speed, options.proportions);
-  params.narrowing = kWalkNarrowing;
-  params.heel_strike = kWalkHeelStrikePerHeight * options.proportions.height();
-  params.heel_rise = kWalkHeelRisePerHeight * options.proportions.height();
-  params.arm_swing = kWalkArmSwing;
-  params.trunk_lean = kWalkTrunkLean;
+  setWalkingStyle(options, &params);
+  return gaitClip(std::move(params), duration, options.proportions);
+}
+
+double walkLineDefaultDuration(const ProceduralOptions& options) {
+  return kWalkLineDefaultLength / options.walking_speed + kWalkStartStopTime;
+}
+
+// Straight ahead along +x, the walk's middle at the origin: it starts at (-d / 2, 0) and ends at
+// (d / 2, 0), d the distance the cruise profile covers (as walk_circle's).
+Clip walkLine(const ProceduralOptions& options, double duration) {
+  const double speed = options.walking_speed;
+  requireWalkingSpeed("walk_line", speed);
+  requireDuration("walk_line", duration, kWalkStartStopTime + kCruiseRampTime);
+  const double move_time = duration - (2.0 * kGaitStartTime + kGaitSettleTime);
+  SteppingGaitParams params;
+  params.profile = CruiseProfile(speed, move_time, kCruiseRampTime);
+  const double half_length = params.profile.totalDistance() / 2.0;
+  params.path = [half_length](double distance) {
+    Stance stance;
+    stance.position = Eigen::Vector2d(distance - half_length, 0.0);
+    return stance;
+  };
+  setWalkingStyle(options, &params);
   return gaitClip(std::move(params), duration, options.proportions);
 }
 
@@ -466,6 +499,7 @@ Clip clipNamed(const std::string& name, const ProceduralOptions& options) {
   if (name == "bend_to_floor") return bendToFloor(options, duration_or(kBendDefaultDuration), origin);
   if (name == "random_poses") return randomPoses(options, duration_or(kRandomDefaultDuration), origin);
   if (name == "demo") return demo(options);
+  if (name == "walk_line") return walkLine(options, duration_or(walkLineDefaultDuration(options)));
   std::string known;
   for (const std::string& motion : kMotionNames) known += (known.empty() ? "" : ", ") + motion;
   throw std::invalid_argument("unknown procedural motion '" + name + "'; known: " + known);

@@ -6,15 +6,45 @@
 
 namespace skeleton_fusion::sim {
 
+namespace {
+
+constexpr double kTimeTolerance = 1e-9;  // s: a capture on the scene's end is within it
+
+void requireFrames(const Motion& motion) {
+  if (motion.frames.size() < 2) {
+    throw std::invalid_argument("RigSimulator: motion '" + motion.name + "' has " +
+                                std::to_string(motion.frames.size()) +
+                                " frames; it needs at least 2");
+  }
+}
+
+std::vector<PlacedMotion> alone(const Motion& motion) {
+  requireFrames(motion);
+  return {PlacedMotion(ScenePerson(), motion)};
+}
+
+bool inRange(float z, const SensorConfig& sensor) {
+  return z >= sensor.min_range && z <= sensor.max_range;
+}
+
+}  // namespace
+
+RigSimulator::RigSimulator(const RigConfig& rig, const NiteErrorParams& errors, const Motion& motion,
+                           const SimulatorOptions& options)
+    : RigSimulator(rig, errors, alone(motion), options) {}
+
 RigSimulator::RigSimulator(const RigConfig& rig, const NiteErrorParams& errors,
-                           const Motion& motion, const SimulatorOptions& options)
-    : rig_(rig), motion_(motion), options_(options), random_(options.seed),
+                           std::vector<PlacedMotion> people, const SimulatorOptions& options)
+    : rig_(rig), people_(std::move(people)), options_(options), random_(options.seed),
       depth_noise_at_2m_(errors.depth_noise_at_2m),
       edge_flip_probability_(errors.edge_flip_probability) {
-  if (motion_.frames.size() < 2) {
-    throw std::invalid_argument("RigSimulator: motion '" + motion_.name + "' has " +
-                                std::to_string(motion_.frames.size()) +
-                                " frames; it needs at least 2");
+  if (people_.empty() || static_cast<int>(people_.size()) > kMaxScenePeople) {
+    throw std::invalid_argument("RigSimulator: " + std::to_string(people_.size()) +
+                                " people; give 1 to " + std::to_string(kMaxScenePeople));
+  }
+  for (const PlacedMotion& person : people_) {
+    requireFrames(person.motion());
+    duration_ = std::max(duration_, person.stop());
   }
   if (rig_.sensors.empty()) throw std::invalid_argument("RigSimulator: the rig has no sensor");
   std::uniform_real_distribution<double> phase(0.0, options.phase_max);
@@ -31,40 +61,86 @@ RigSimulator::RigSimulator(const RigConfig& rig, const NiteErrorParams& errors,
   }
 }
 
-core::Skeleton RigSimulator::truthAt(double t) const { return skeletonAt(motion_, t); }
+std::vector<PersonTruth> RigSimulator::truthAt(double t) const {
+  std::vector<PersonTruth> present;
+  for (size_t p = 0; p < people_.size(); ++p) {
+    const PlacedMotion& person = people_[p];
+    if (person.presentAt(t)) present.push_back({static_cast<int>(p), person.skeletonAt(t)});
+  }
+  return present;
+}
+
+core::Skeleton RigSimulator::personTruthAt(int person, double t) const {
+  return people_.at(person).skeletonAt(t);
+}
 
 long RigSimulator::captureCount() const {
   long count = 0;
   for (size_t k = 0; k < rig_.sensors.size(); ++k) {
-    const double span = motion_.duration() - phases_[k];
+    const double span = duration_ - phases_[k];
     if (span >= 0.0) count += static_cast<long>(std::floor(span * rig_.sensors[k].rate + 1e-9)) + 1;
   }
   return count;
 }
 
+void RigSimulator::render(const std::vector<PersonTruth>& present, const core::PinholeCamera& camera,
+                          DepthImage* depth) {
+  if (present.size() <= 1) {
+    renderDepth(present.empty() ? std::vector<Capsule>() : bodyCapsules(present[0].skeleton, options_.radii),
+                camera, depth);
+    return;
+  }
+  // Each person alone (for how much of them the others hide), then the nearest of them.
+  person_depth_.resize(present.size());
+  for (size_t i = 0; i < present.size(); ++i) {
+    renderDepth(bodyCapsules(present[i].skeleton, options_.radii), camera, &person_depth_[i]);
+  }
+  *depth = person_depth_[0];
+  owner_.assign(depth->depth.size(), -1);
+  for (size_t i = 0; i < present.size(); ++i) {
+    const std::vector<float>& alone = person_depth_[i].depth;
+    for (size_t pixel = 0; pixel < alone.size(); ++pixel) {
+      const float z = alone[pixel];
+      if (z > 0.0f && (owner_[pixel] < 0 || z < depth->depth[pixel])) {
+        depth->depth[pixel] = z;
+        owner_[pixel] = static_cast<int8_t>(i);
+      }
+    }
+  }
+}
+
 void RigSimulator::segment(const DepthImage& depth, const SensorConfig& sensor,
-                           uint16_t user_id, std::vector<uint8_t>* labels) {
+                           const std::vector<uint16_t>& person_labels, std::vector<uint8_t>* labels) {
   const int width = depth.width, height = depth.height;
-  // The body where the sensor measures depth, then ragged edges: a pixel whose 4-neighbours
-  // disagree with it flips with edge_flip_probability.
+  const bool several = person_labels.size() > 1;
+  // Each pixel's class: 0 where the sensor measures no body, else 1 + the nearest person (of
+  // those present). Then ragged edges: a pixel whose 4-neighbours' class differs from its own
+  // takes, with edge_flip_probability, the class of the first such neighbour (one person: the
+  // body's edge pixels flip in or out).
   scratch_mask_.assign(static_cast<size_t>(width) * height, 0);
   for (size_t i = 0; i < scratch_mask_.size(); ++i) {
-    const float z = depth.depth[i];
-    scratch_mask_[i] = z >= sensor.min_range && z <= sensor.max_range ? 1 : 0;
+    if (!inRange(depth.depth[i], sensor)) continue;
+    scratch_mask_[i] = several ? static_cast<uint8_t>(owner_[i] + 1) : 1;
   }
   labels->assign(scratch_mask_.size(), 0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const uint8_t label = static_cast<uint8_t>(std::min<uint16_t>(user_id, 255));
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const size_t i = static_cast<size_t>(y) * width + x;
-      bool inside = scratch_mask_[i] != 0;
-      const bool edge = (x > 0 && scratch_mask_[i - 1] != scratch_mask_[i]) ||
-                        (x + 1 < width && scratch_mask_[i + 1] != scratch_mask_[i]) ||
-                        (y > 0 && scratch_mask_[i - width] != scratch_mask_[i]) ||
-                        (y + 1 < height && scratch_mask_[i + width] != scratch_mask_[i]);
-      if (edge && unit(random_) < edge_flip_probability_) inside = !inside;
-      (*labels)[i] = inside ? label : 0;
+      const uint8_t own = scratch_mask_[i];
+      int neighbour = -1;
+      if (x > 0 && scratch_mask_[i - 1] != own) {
+        neighbour = scratch_mask_[i - 1];
+      } else if (x + 1 < width && scratch_mask_[i + 1] != own) {
+        neighbour = scratch_mask_[i + 1];
+      } else if (y > 0 && scratch_mask_[i - width] != own) {
+        neighbour = scratch_mask_[i - width];
+      } else if (y + 1 < height && scratch_mask_[i + width] != own) {
+        neighbour = scratch_mask_[i + width];
+      }
+      uint8_t value = own;
+      if (neighbour >= 0 && unit(random_) < edge_flip_probability_) value = static_cast<uint8_t>(neighbour);
+      (*labels)[i] = value == 0 ? 0 : static_cast<uint8_t>(std::min<uint16_t>(person_labels[value - 1], 255));
     }
   }
 }
@@ -79,22 +155,46 @@ bool RigSimulator::next(SensorCapture* capture) {
       sensor = static_cast<int>(k);
     }
   }
-  if (earliest > motion_.duration() + 1e-9) return false;
+  if (earliest > duration_ + kTimeTolerance) return false;
   ++next_index_[sensor];
 
   const SensorConfig& config = rig_.sensors[sensor];
   const core::PinholeCamera& camera = cameras_[sensor];
-  const core::Skeleton truth = truthAt(earliest);
+  const std::vector<PersonTruth> present = truthAt(earliest);
   DepthImage& depth = options_.depth_images ? capture->depth : scratch_depth_;
-  renderDepth(bodyCapsules(truth, options_.radii), camera, &depth);
+  render(present, camera, &depth);
+
+  // How much of each person the others hide: their pixels in front of everyone, of theirs alone.
+  std::vector<PersonView> views;
+  for (size_t i = 0; i < present.size(); ++i) {
+    PersonView view;
+    view.person = present[i].person;
+    view.truth = present[i].skeleton;
+    view.present_from_start = people_[view.person].start() <= 0.0;
+    if (present.size() > 1) {
+      int alone = 0, visible = 0;
+      const std::vector<float>& own = person_depth_[i].depth;
+      for (size_t pixel = 0; pixel < own.size(); ++pixel) {
+        if (!inRange(own[pixel], config)) continue;
+        ++alone;
+        visible += owner_[pixel] == static_cast<int>(i) && inRange(depth.depth[pixel], config);
+      }
+      view.visible_pixels = visible;
+      view.visible_fraction = alone > 0 ? static_cast<double>(visible) / alone : 0.0;
+    }
+    views.push_back(view);
+  }
 
   capture->sensor = sensor;
   capture->capture_time = earliest;
   capture->stamp = trackers_[sensor].stamp(earliest);
-  capture->nite = trackers_[sensor].observe(earliest, truth, depth);
+  NiteFrame frame = trackers_[sensor].observe(earliest, views, depth);
+  capture->users = std::move(frame.users);
+  capture->person_labels.assign(people_.size(), 0);
+  for (size_t i = 0; i < present.size(); ++i) capture->person_labels[present[i].person] = frame.labels[i];
   capture->width = depth.width;
   capture->height = depth.height;
-  segment(depth, config, capture->nite.user_id, &capture->user_map);
+  segment(depth, config, frame.labels, &capture->user_map);
   if (options_.depth_images) {
     // Kinect-class depth noise grows with the square of the distance.
     for (float& z : depth.depth) {
@@ -110,17 +210,22 @@ bool RigSimulator::next(SensorCapture* capture) {
   return true;
 }
 
-core::SensorInput toSensorInput(const SensorCapture& capture, const SensorConfig& sensor) {
+core::SensorInput toSensorInput(const SensorCapture& capture, const SensorConfig& sensor, size_t user) {
   core::SensorInput input;
   input.camera = sensor.camera();
   input.name = sensor.name;  // the engine names the sensor in its messages
-  input.has_skeleton = capture.nite.tracked;
+  input.has_skeleton = user < capture.users.size();
   if (input.has_skeleton) {
-    input.skeleton =
-        core::transformed(capture.nite.skeleton, input.camera.worldToCamera().inverse());
+    const NiteOutput& nite = capture.users[user];
+    input.skeleton = core::transformed(nite.skeleton, input.camera.worldToCamera().inverse());
+    input.mask = core::maskOfLabel(capture.user_map.data(), capture.width, capture.height,
+                                   capture.width, nite.user_id);
+    return input;
   }
-  input.mask = core::maskOfLabel(capture.user_map.data(), capture.width, capture.height,
-                                 capture.width, capture.nite.user_id);
+  input.mask = core::BinaryMask(capture.width, capture.height);
+  for (size_t i = 0; i < capture.user_map.size(); ++i) {
+    if (capture.user_map[i] != 0) input.mask.pixels[i] = 1;
+  }
   return input;
 }
 

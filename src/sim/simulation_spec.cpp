@@ -14,16 +14,36 @@ RigSimulator makeSimulator(const SimulationSpec& spec) {
   if (spec.rate > 0.0) {
     for (SensorConfig& sensor : rig.sensors) sensor.rate = spec.rate;
   }
-  MotionSourceOptions motion_options;
-  motion_options.duration = spec.duration;
-  motion_options.seed = spec.seed;
-  motion_options.centre = spec.centre_bvh;
-  motion_options.bvh = spec.bvh;
+  const bool from_file = !spec.scene_file.empty();
+  const Scene scene = from_file ? loadScene(spec.scene_file) : sceneOfMotions(spec.motions, spec.duration);
+  std::vector<PlacedMotion> people;
+  for (size_t p = 0; p < scene.people.size(); ++p) {
+    ScenePerson person = scene.people[p];
+    const std::string where = from_file ? spec.scene_file + ": people[" + std::to_string(p) + "]: " : "";
+    if (from_file && spec.duration > 0.0) {
+      if (person.start >= spec.duration) {
+        throw std::invalid_argument(where + "starts at " + std::to_string(person.start) +
+                                    " s, after the duration " + std::to_string(spec.duration) + " s");
+      }
+      person.stop = std::min(person.stop, spec.duration);
+    }
+    MotionSourceOptions motion_options;
+    motion_options.duration = person.motion_duration;
+    motion_options.seed = spec.seed + static_cast<unsigned>(p);
+    motion_options.centre = spec.centre_bvh;
+    motion_options.bvh = spec.bvh;
+    try {
+      people.emplace_back(person, loadMotionSource(person.motion, motion_options));
+    } catch (const std::exception& error) {
+      if (!from_file) throw;
+      throw std::runtime_error(where + error.what());
+    }
+  }
   SimulatorOptions options;
   options.seed = spec.seed;
   options.depth_images = spec.depth_images;
-  return RigSimulator(rig, loadNiteErrorParams(spec.errors_file),
-                      loadMotionSource(spec.motion, motion_options), options);
+  options.scene_name = scene.name;
+  return RigSimulator(rig, loadNiteErrorParams(spec.errors_file), std::move(people), options);
 }
 
 }  // namespace skeleton_fusion::sim

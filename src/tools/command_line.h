@@ -19,6 +19,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -120,6 +121,21 @@ class CommandLine {
             const std::string& help, Shown shown = {}) {
     if (shown.empty()) shown = target->empty() ? "none" : *target;
     add(name, value_name, help, std::move(shown), storedIn(target));
+  }
+
+  // --NAME VALUE, repeatable: each one given is an item of *target (which holds the default,
+  // replaced by the items given); `shown` describes the default (empty: the items, or "none").
+  void texts(const std::string& name, std::vector<std::string>* target, const std::string& value_name,
+             const std::string& help, Shown shown = {}) {
+    if (shown.empty()) shown = target->empty() ? "none" : joined(*target, " ");
+    add(name, value_name, help + " (repeatable)", std::move(shown),
+        [target, first = std::make_shared<bool>(true)](const std::string& value) {
+          if (*first) target->clear();  // the items given replace the default
+          *first = false;
+          target->push_back(value);
+          return std::string();
+        });
+    options_.back().repeatable = true;
   }
 
   // --NAME VALUE that must be given.
@@ -243,7 +259,9 @@ class CommandLine {
       po::options_description known;
       known.add_options()("help", "");
       for (const Option& option : options_) {
-        if (option.assign) {
+        if (option.repeatable) {
+          known.add_options()(option.name.c_str(), po::value<std::vector<std::string>>(), "");
+        } else if (option.assign) {
           known.add_options()(option.name.c_str(), po::value<std::string>(), "");
         } else {
           known.add_options()(option.name.c_str(), "");
@@ -281,11 +299,15 @@ class CommandLine {
     }
     for (const Option& option : options_) {
       if (!option.assign || !values.count(option.name)) continue;
-      given_.push_back(option.name);
-      const std::string& value = values[option.name].as<std::string>();
-      const std::string problem = value.empty() ? "is empty" : option.assign(value);
-      if (!problem.empty()) {
-        return fail("--" + option.name + " " + (value.empty() ? "''" : value) + " " + problem);
+      const std::vector<std::string> items =
+          option.repeatable ? values[option.name].as<std::vector<std::string>>()
+                            : std::vector<std::string>{values[option.name].as<std::string>()};
+      for (const std::string& value : items) {
+        const std::string problem = value.empty() ? "is empty" : option.assign(value);
+        given_.push_back(option.name);
+        if (!problem.empty()) {
+          return fail("--" + option.name + " " + (value.empty() ? "''" : value) + " " + problem);
+        }
       }
     }
     for (const Flag& flag : flags_) {
@@ -309,6 +331,11 @@ class CommandLine {
   }
 
   const std::string& tool() const { return tool_; }
+
+  // How many times --NAME was on the command line (after parse()).
+  int timesGiven(const std::string& name) const {
+    return static_cast<int>(std::count(given_.begin(), given_.end(), name));
+  }
 
   // Whether --NAME was on the command line (after parse()).
   bool given(const std::string& name) const {
@@ -340,6 +367,7 @@ class CommandLine {
     std::string name, value_name, help;
     Shown shown;                                            // the default, for --help
     std::function<std::string(const std::string&)> assign;  // the value's reader; empty: a flag
+    bool repeatable = false;                                // may be given several times
   };
   struct Flag {
     std::string name;

@@ -167,7 +167,8 @@ int main(int argc, char** argv) {
         inputs.push_back(sim::toSensorInput(member, rig.sensors[member.sensor]));
         stamp += member.stamp / group.size();
         time += member.capture_time / group.size();
-        const core::Skeleton truth = simulator.truthAt(member.capture_time);
+        // One person for now: the first user of each sensor against person 0's truth.
+        const core::Skeleton truth = simulator.personTruthAt(0, member.capture_time);
         if (!inputs.back().has_skeleton) {
           sensor_stats[member.sensor].addMissing(member.capture_time, truth);
           continue;
@@ -179,7 +180,7 @@ int main(int argc, char** argv) {
           best = static_cast<int>(inputs.size()) - 1;
         }
       }
-      const core::Skeleton truth = simulator.truthAt(time);
+      const core::Skeleton truth = simulator.personTruthAt(0, time);
       if (best >= 0) {
         best_sensor_stats.add(time, inputs[best].skeleton, truth);
       } else {

@@ -2,6 +2,7 @@
 // the rig, the motion and how a BVH file is read, the seed, the duration, the error model.
 #pragma once
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -27,9 +28,14 @@ class SimulationOptions {
     CommandLine& options = *command_line;
     options.packageFile("rig", &spec->rig_file, "config/rig_3_xtion.yaml",
                         "the rig: each sensor's name, pose, intrinsics, resolution, range, rate");
-    options.text("motion", &spec->motion, "builtin:NAME|FILE.bvh",
-                 "the person's motion: builtin:walk_circle, turn_in_place, squats, arms, "
-                 "bend_to_floor, random_poses or demo, or a BVH file");
+    options.texts("motion", &spec->motions, "builtin:NAME|FILE.bvh",
+                  "a person's motion: builtin:walk_circle, turn_in_place, squats, arms, "
+                  "bend_to_floor, random_poses, demo or walk_line, or a BVH file; once per person "
+                  "(at most 6, side by side 1 m apart along y)");
+    options.text("scene", &spec->scene_file, "FILE|NAME",
+                 "the people, their motions, places and times: a scene file, or NAME for the "
+                 "package's config/scene_NAME.yaml (two_people_crossing, experimenter_walks_in, "
+                 "three_people); replaces --motion");
     options.whole("seed", &spec->seed, "N", "seed of the sensors' errors");
     options.number("duration", &spec->duration, "S", Bounds::aboveZero(kMaxDuration, "s"),
                    "seconds to simulate: a built-in motion is made so long, a BVH clip cut",
@@ -59,13 +65,30 @@ class SimulationOptions {
   // After CommandLine::parse(): the BVH options are for a BVH motion only, and the loader's
   // warnings go to stderr. Empty: go on; otherwise the exit status.
   std::optional<int> check() {
-    if (spec_->motion.rfind("builtin:", 0) == 0) {
+    if (command_line_->given("scene") && command_line_->given("motion")) {
+      return command_line_->fail("--scene and --motion both name the people: give one of them");
+    }
+    if (static_cast<int>(spec_->motions.size()) > sim::kMaxScenePeople) {
+      return command_line_->fail("--motion given " + std::to_string(spec_->motions.size()) +
+                                 " times; at most " + std::to_string(sim::kMaxScenePeople) + " people");
+    }
+    const bool any_bvh = command_line_->given("scene") ||
+                         std::any_of(spec_->motions.begin(), spec_->motions.end(),
+                                     [](const std::string& motion) { return motion.rfind("builtin:", 0) != 0; });
+    if (!any_bvh) {
       for (const char* bvh_only : {"bvh-map", "bvh-scale", "bvh-positions", "no-centre",
                                    "no-tpose-skip"}) {
         if (command_line_->given(bvh_only)) {
           return command_line_->fail(std::string("--") + bvh_only + " is for a BVH --motion, not " +
-                                     spec_->motion);
+                                     spec_->motions.front());
         }
+      }
+    }
+    if (command_line_->given("scene")) {
+      try {
+        spec_->scene_file = sceneFile(spec_->scene_file);
+      } catch (const std::exception& error) {
+        return command_line_->fail(std::string("--scene: ") + error.what());
       }
     }
     if (command_line_->given("errors")) {

@@ -25,7 +25,7 @@ std::string fusedBag() {
     sf::SimulationBagOptions simulation;
     simulation.simulation.rig_file = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
     simulation.simulation.errors_file = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
-    simulation.simulation.motion = "builtin:walk_circle";
+    simulation.simulation.motions = {"builtin:walk_circle"};
     simulation.simulation.duration = 8.0;
     simulation.output = testing::TempDir() + "bag_evaluation_input.bag";
     sf::writeSimulationBag(simulation);

@@ -30,7 +30,7 @@ std::string simulatedBag() {
     sf::SimulationBagOptions options;
     options.simulation.rig_file = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
     options.simulation.errors_file = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
-    options.simulation.motion = "builtin:walk_circle";
+    options.simulation.motions = {"builtin:walk_circle"};
     options.simulation.duration = 6.0;
     options.output = path;
     sf::writeSimulationBag(options);

@@ -23,7 +23,7 @@ sf::SimulationBagOptions options(unsigned seed, const std::string& output) {
   sf::SimulationBagOptions result;
   result.simulation.rig_file = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
   result.simulation.errors_file = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
-  result.simulation.motion = "builtin:squats";
+  result.simulation.motions = {"builtin:squats"};
   result.simulation.duration = 2.0;
   result.simulation.seed = seed;
   result.output = output;

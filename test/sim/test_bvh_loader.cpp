@@ -599,7 +599,7 @@ TEST(BvhMotionSource, NoCentreKeepsTheRootWhereTheFilePutsItAndTheSpecPassesTheO
   SimulationSpec spec;
   spec.rig_file = (configDirectory() / "rig_3_xtion.yaml").string();
   spec.errors_file = (configDirectory() / "nite_error_model.yaml").string();
-  spec.motion = path;
+  spec.motions = {path};
   spec.bvh.unit_scale = 0.05;
   spec.bvh.joint_map_file = options.bvh.joint_map_file;
   spec.bvh.skip_tpose = false;

@@ -298,7 +298,7 @@ TEST(KinematicBody, LegReachingStretchesTowardsATargetOutOfReach) {
 
 TEST(ProceduralMotion, ListsItsMotions) {
   const std::vector<std::string> expected = {"walk_circle", "turn_in_place", "squats",      "arms",
-                                             "bend_to_floor", "random_poses", "demo"};
+                                             "bend_to_floor", "random_poses", "demo",   "walk_line"};
   EXPECT_EQ(proceduralMotionNames(), expected);
 }
 

@@ -19,6 +19,11 @@ std::string packageFile(const std::string& relative);
 // such profile.
 std::string errorModelFile(const std::string& file_or_profile);
 
+// A scene named by file or by name: a name without '/' and not ending in .yaml is the package's
+// config/scene_NAME.yaml (e.g. two_people_crossing); anything else is a file, returned as given.
+// Throws std::runtime_error listing the package's scenes when there is no such scene.
+std::string sceneFile(const std::string& file_or_name);
+
 // An executable of the package (e.g. "plot_accuracy"), beside the running executable, as
 // catkin installs (and relays in a devel space) the package's scripts. Throws
 // std::runtime_error naming the path looked at when it is not there.

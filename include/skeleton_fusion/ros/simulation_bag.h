@@ -1,7 +1,8 @@
 // Writes the bag a real multi-Xtion rig would record, from the simulator, as fast as it can.
-// Topics: <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info (one stamp per capture),
+// Topics: <sensor>/skeletons (one Skeleton per tracked user, its sensor-local user id),
+// <sensor>/user_mask (every user's label), <sensor>/camera_info (one stamp per capture),
 // <sensor>/depth/image_raw (optional, 16UC1 mm) with <sensor>/depth/camera_info, /mocap/skeletons
-// (ground truth), /tf_static.
+// (ground truth: one Skeleton per person present, user_id = person index + 1), /tf_static.
 #pragma once
 
 #include <ros/message_traits.h>
@@ -23,8 +24,9 @@ struct SimulationBagOptions {
 };
 
 struct SimulationBagSummary {
-  std::string motion_name;
-  double duration = 0.0;  // s of motion simulated
+  std::string motion_name;  // one person: the motion's; several: the scene's name
+  int people = 0;
+  double duration = 0.0;  // s of motion (the scene) simulated
   int sensors = 0;
   long captures = 0;
   long mocap_frames = 0;

@@ -17,7 +17,9 @@ namespace skeleton_fusion {
 // same seed gives the same bag.
 ros::Time simulationTime(double t);
 
+// One Skeleton per user the sensor tracks, user_id its sensor-local id (the user map's label).
 SkeletonArray skeletonsMessage(const sim::SensorCapture& capture, const sim::SensorConfig& sensor);
+// The user map, every user's label (mono8; 0 background).
 sensor_msgs::Image userMaskMessage(const sim::SensorCapture& capture, const sim::SensorConfig& sensor);
 // The depth as openni2_camera and the Xtion driver publish it: 16UC1, millimetres rounded from
 // the simulator's metres, 0 where there is no reading (nothing hit, or beyond 65.535 m).
@@ -31,7 +33,11 @@ sensor_msgs::CameraInfo depthCameraInfoMessage(const sim::SensorCapture& capture
 // world -> <sensor>_depth_optical_frame for every sensor of the rig.
 std::vector<geometry_msgs::TransformStamped> sensorTransforms(const sim::RigConfig& rig,
                                                               const ros::Time& stamp);
-// Ground truth at true time t, as a MoCap system would give it (frame: the rig's world frame).
-SkeletonArray mocapMessage(const core::Skeleton& truth, double t, const std::string& world_frame);
+// The MoCap user id of the scene's person `person`: person + 1, stable for the whole run.
+inline int mocapUserId(int person) { return person + 1; }
+// Ground truth at true time t, as a MoCap system would give it (frame: the rig's world frame):
+// one Skeleton per person present, user_id mocapUserId(person).
+SkeletonArray mocapMessage(const std::vector<sim::PersonTruth>& people, double t,
+                           const std::string& world_frame);
 
 }  // namespace skeleton_fusion

@@ -1,5 +1,6 @@
-// How a single NiTE user tracker errs, per sensor and frame. It sees only the truth, the
-// sensor's pose and the sensor's own depth render (for occlusion), never the fusion.
+// How a NiTE user tracker errs, per sensor and frame, for each person in its view. It sees only
+// the truth, the sensor's pose and the sensor's own depth render of everyone (for occlusion),
+// never the fusion.
 // Every parameter is in config/nite_error_model.yaml with its unit and default; the random
 // generator is seeded.
 //  * per-joint bias: NiTE's joint centres are not MoCap's (hips higher and wider, shoulders
@@ -21,11 +22,24 @@
 //  * tracking lost when the torso leaves the field of view or range, regained after a delay
 //    with a new user id;
 //  * a per-sensor clock offset and timestamp jitter.
+// With several people (each tracked on its own, with errors of its own):
+//  * user ids are the sensor's own: numbered in the order the sensor meets people (nearest first
+//    among those met in the same frame), so the same person's id differs between sensors; a
+//    person lost and found again gets a new id, and ids are not reused soon (1..255, cycling);
+//  * a person hidden behind another loses the hidden joints (as for self-occlusion) and, when
+//    mostly hidden for a while, the tracking;
+//  * two people close together may merge into one user for a while: one label on both, one
+//    skeleton, of the more visible one pulled towards the other; the other's id is lost;
+//  * a person who enters the scene is tracked only after a detection delay (NiTE needs a few
+//    frames to segment a new user and fit its skeleton); people there when the recording starts
+//    are tracked at first sight (a recording starts once its subjects are tracked).
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "skeleton_fusion/core/pinhole_camera.h"
 #include "skeleton_fusion/core/skeleton_model.h"
@@ -71,6 +85,22 @@ struct NiteErrorParams {
   double side_view_band = 20.0;         // degrees around 90: seen from the side
   double collapse_confidence = 0.5;     // confidence of the collapsed far leg
   double reacquire_delay = 1.0;         // s in view before tracking resumes, with a new id
+  // Several people. NiTE segments users in depth and tracks each on its own; the figures are
+  // observations of NiTE 2 / OpenNI user trackers with several people, not published figures.
+  double detection_delay = 1.0;         // s in view before a person who entered is tracked:
+                                        // segmenting a new user and fitting its skeleton takes
+                                        // NiTE some frames (0.5-2 s in practice)
+  double occlusion_lost_fraction = 0.2; // 0..1: a person of whom fewer of the pixels than this
+                                        // are in front of everyone else is "mostly hidden" ...
+  double occlusion_lost_time = 0.3;     // s ... and loses tracking after this long so (NiTE
+                                        // holds a user through a short occlusion, not a long one)
+  double merge_distance = 0.5;          // m between two torsos within which the sensor may take
+                                        // both people for one user (their depth blobs touch)
+  double merge_rate = 0.3;              // 1/s, onsets of a merge while two people are so close
+  double merge_mean_duration = 1.5;     // s, a merge ends at the rate 1 / this (and when they
+                                        // move apart)
+  double merge_blend = 0.3;             // 0..1, a merged user's skeleton: the more visible
+                                        // person's joints moved this fraction to the other's
   double clock_offset_max = 0.005;      // s, each sensor's clock offset is uniform in +-this
   double stamp_jitter = 0.001;          // s, std of each frame's stamp error
   double depth_noise_at_2m = 0.006;     // m, per-pixel depth std at 2 m; times (z / 2 m)^2
@@ -86,13 +116,35 @@ struct NiteErrorParams {
 NiteErrorParams loadNiteErrorParams(const std::string& path);
 NiteErrorParams parseNiteErrorParams(const std::string& yaml_text, const std::string& source);
 
-// The NiTE skeleton of one sensor for one frame.
+// One user of one sensor in one frame: NiTE's skeleton and its label in the user map.
 struct NiteOutput {
   bool tracked = false;
-  uint16_t user_id = 0;       // label of the person in this sensor's user map
+  uint16_t user_id = 0;       // label of the person in this sensor's user map (its own numbering)
   core::Skeleton skeleton;    // in the sensor's optical frame (m), with confidences
   bool mirrored = false;      // left and right swapped this frame (for tests and statistics)
   std::array<bool, core::kJointCount> hidden{};  // joints hidden in the depth render
+  // SIMULATION TRUTH ONLY, for tests and statistics; the fusion must never read them: which of
+  // the scene's people this user is, and the one merged into it (-1: none).
+  int person = 0;
+  int merged_person = -1;
+};
+
+// One person as one sensor sees them in one frame, from the simulator's z-buffer of everyone.
+struct PersonView {
+  int person = 0;                   // the scene's index (0 .. kMaxScenePeople - 1)
+  core::Skeleton truth;             // world frame
+  double visible_fraction = 1.0;    // of the person's pixels when alone, those still in front
+  int visible_pixels = 0;           // of the person in the z-buffer of everyone
+  bool present_from_start = true;   // there when the recording began (no detection delay)
+};
+
+// What a sensor's tracker makes of a frame.
+struct NiteFrame {
+  std::vector<NiteOutput> users;    // the tracked users, in ascending user id
+  std::vector<uint16_t> labels;     // per PersonView given: the label of its pixels in the user
+                                    // map (its user id, also while its skeleton is not tracked:
+                                    // NiTE segments a user before and after it has a skeleton;
+                                    // a merged person's pixels carry the other's label)
 };
 
 class NiteErrorModel {
@@ -102,45 +154,75 @@ class NiteErrorModel {
   NiteErrorModel(const NiteErrorParams& params, const core::PinholeCamera& camera,
                  double min_range, double max_range, unsigned seed, unsigned run_seed);
 
-  // One frame at time t (s): the truth in the world frame and this sensor's depth render.
+  // One frame at time t (s): the people present (each person index at most once; people absent
+  // from a frame have left) and this sensor's depth render of all of them.
+  NiteFrame observe(double t, const std::vector<PersonView>& people, const DepthImage& depth);
+  // One person alone (person 0, there from the start): its user, tracked or not.
   NiteOutput observe(double t, const core::Skeleton& truth, const DepthImage& depth);
   // The sensor's stamp for a frame captured at t: its clock offset plus jitter.
   double stamp(double t);
   double clockOffset() const { return clock_offset_; }
-  uint16_t userId() const { return user_id_; }
+  uint16_t userId(int person = 0) const;  // 0 while the person is absent
   // This sensor's bias of each joint in the body frame (out, forward, up), m: fixed, common
   // and own parts summed.
   const std::array<Eigen::Vector3d, core::kJointCount>& bias() const { return bias_; }
-  // Whether joint's burst covers time t (for tests and statistics).
+  // Whether joint's burst covers time t for person 0 (for tests and statistics).
   bool inBurst(int joint, double t) const;
 
  private:
+  // One person's tracking and error state in this sensor.
+  struct PersonTrack {
+    bool present = false;     // in the scene at the last frame
+    uint16_t user_id = 0;     // its label in the user map
+    bool tracked = false;
+    double delay = 0.0;       // s trackable before the next acquisition
+    bool trackable = false;   // in view, visible enough and not merged, since trackable_since
+    double trackable_since = 0.0;
+    bool occluded = false;    // mostly hidden by others since occluded_since
+    double occluded_since = 0.0;
+    int merged_into = -1;     // the person whose user this one is merged into
+    int merged_with = -1;     // the person merged into this one's user
+    bool turned_away = false;
+    bool mirroring = false;
+    std::array<Eigen::Vector3d, core::kJointCount> jitter;   // AR(1) state, optical frame
+    std::array<Eigen::Vector3d, core::kJointCount> drift;    // hidden-joint random walk
+    // Person 0 draws from the sensor's stream (so that one person's run is what it was before
+    // several people existed), the others from streams of their own.
+    std::mt19937 own_random;
+    // Bursts draw from a stream of their own, so that the default model (without them) draws
+    // from the person's stream exactly as before they existed.
+    std::mt19937 burst_random;
+    std::array<double, core::kJointCount> burst_end;         // s; a burst covers t < this
+    std::array<Eigen::Vector3d, core::kJointCount> burst_shift;  // optical frame
+    double last_time = 0.0;
+    bool observed = false;    // last_time is set
+  };
+
   bool torsoInView(const core::Skeleton& truth) const;
   // The body-frame bias rotated into this sensor's optical frame, per joint.
   std::array<Eigen::Vector3d, core::kJointCount> cameraBias(const core::Skeleton& truth) const;
-  void updateBursts(double t, double dt);
+  PersonTrack& track(int person);
+  std::mt19937& randomOf(int person);
+  uint16_t newUserId();
+  // Ends merges whose people moved apart (or whose time is up) and starts new ones.
+  void startMerges(double dt, const std::vector<PersonView>& people);
+  void updateTracking(double t, const PersonView& view);
+  // The tracked skeleton of a person (its truth, or the blend of a merged user).
+  NiteOutput measure(double t, int person, const core::Skeleton& truth, const DepthImage& depth);
+  void updateBursts(PersonTrack* track, double t, double dt);
 
   NiteErrorParams params_;
   core::PinholeCamera camera_;
   double min_range_, max_range_;
+  unsigned seed_;
   std::mt19937 random_;
   double clock_offset_;
-  uint16_t user_id_ = 1;
-  bool tracked_ = false;
-  bool in_view_ = false;
-  double in_view_since_ = 0.0;
-  bool turned_away_ = false;
-  bool mirroring_ = false;
-  std::array<Eigen::Vector3d, core::kJointCount> jitter_;   // AR(1) state, optical frame
-  std::array<Eigen::Vector3d, core::kJointCount> drift_;    // hidden-joint random walk
-  std::array<Eigen::Vector3d, core::kJointCount> bias_;     // body frame
-  // Bursts and the bias draw from streams of their own, so that the default model (without
-  // them) draws from random_ exactly as before they existed.
-  std::mt19937 burst_random_;
-  std::array<double, core::kJointCount> burst_end_;         // s; a burst covers t < this
-  std::array<Eigen::Vector3d, core::kJointCount> burst_shift_;  // optical frame
-  double last_time_ = 0.0;
-  bool observed_ = false;   // last_time_ is set
+  std::array<Eigen::Vector3d, core::kJointCount> bias_;     // body frame, shared by all people
+  std::vector<PersonTrack> tracks_;                         // per person index
+  uint16_t next_user_id_ = 1;
+  std::mt19937 merge_random_;   // merges draw only with two people close together
+  double last_frame_time_ = 0.0;
+  bool has_frame_ = false;
 };
 
 }  // namespace skeleton_fusion::sim

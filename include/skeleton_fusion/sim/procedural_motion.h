@@ -26,6 +26,10 @@
 //                  the rigs' frontal sensor), 2 squats and arms, each beginning where the
 //                  previous ended
 //                  (default 38.8 s; see demoSegments()).
+//   walk_line      walks straight ahead along +x at `walking_speed`, the walk's middle at the
+//                  origin: from (-d / 2, 0) to (d / 2, 0), d = walking_speed x (duration -
+//                  kWalkStartStopTime), with walk_circle's steps and ramps (default 6.5 s: 3 m
+//                  at 1 m/s). A scene's placement moves and turns it (sim/scene.h).
 //
 // Frames: the duration is rounded to whole frame periods, N = round(duration x rate); the motion
 // has N + 1 frames, at t = k / rate, the first and the last in the rest pose.
@@ -45,11 +49,11 @@ struct ProceduralOptions {
   double rate = 30.0;           // Hz
   BodyProportions proportions;  // 1.75 m by default
   unsigned seed = 1;            // random_poses
-  double walking_speed = 1.0;   // m/s, walk_circle (0.5 .. 1.2)
+  double walking_speed = 1.0;   // m/s, walk_circle and walk_line (0.5 .. 1.2)
   double circle_radius = 1.0;   // m, walk_circle (0.5 .. 1.5)
 };
 
-// Seconds of walk_circle's duration not spent cruising: 0.5 s of weight shift before the first
+// Seconds of walk_circle's (and walk_line's) duration not spent cruising: 0.5 s of weight shift before the first
 // step, the two 1 s speed ramps (each worth half a second of cruising), 1.5 s for the last steps
 // and 0.5 s of settling.
 constexpr double kWalkStartStopTime = 3.5;
