@@ -240,7 +240,7 @@ if(CATKIN_ENABLE_TESTING)
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # Simulator unit tests: no master. CMU files are read from ../shared when it is there.
   foreach(sim_test test_bvh_loader test_procedural_motion test_rig_config test_depth_renderer
-      test_nite_error_model test_rig_simulator)
+      test_nite_error_model test_rig_simulator test_scene)
     catkin_add_gtest(${sim_test} test/sim/${sim_test}.cpp)
     target_link_libraries(${sim_test} skeleton_fusion_sim skeleton_fusion_test_support gtest_main)
     target_compile_definitions(${sim_test} PRIVATE

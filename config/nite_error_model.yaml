@@ -40,6 +40,20 @@ mirror_probability: 0.7      # chance, each time the person turns away, that lef
 side_view_band: 20.0         # within 90 +- this the person is side-on: far leg collapses
 collapse_confidence: 0.5     # confidence of the collapsed leg's knee and foot
 reacquire_delay: 1.0         # time in view before a lost person is tracked again (new id)
+# Several people (no published figures that we know of: what NiTE 2 / OpenNI user trackers are
+# seen to do with several people). Each sensor numbers its users itself: the same person has
+# other ids in other sensors, and a new id each time they are found again.
+detection_delay: 1.0         # s in view before a person who entered is tracked (NiTE segments
+                             # a new user and fits its skeleton over some frames: 0.5-2 s)
+occlusion_lost_fraction: 0.2 # a person of whom less than this share of the pixels is in front of
+                             # the others is mostly hidden ...
+occlusion_lost_time: 0.3     # s ... and loses tracking after this long (NiTE keeps a user
+                             # through a brief occlusion)
+merge_distance: 0.5          # m between two torsos within which one sensor may see one user
+merge_rate: 0.3              # 1/s, onsets of such a merge while they are that close
+merge_mean_duration: 1.5     # s, a merge ends at the rate 1 / this (or when they move apart)
+merge_blend: 0.3             # the merged user's skeleton: the more visible person's joints
+                             # moved this fraction of the way to the other's
 clock_offset_max: 0.005      # each sensor's clock is off by a constant uniform in +-this
 stamp_jitter: 0.001          # std of each frame's stamp error
 depth_noise_at_2m: 0.006     # per-pixel depth std at 2 m; times (z / 2 m)^2

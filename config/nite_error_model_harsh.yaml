@@ -27,3 +27,13 @@ burst_offset: 0.4            # m
 
 hidden_collapse_weight: 0.8  # a hidden limb folded onto the torso [O12]
 hidden_confidence: 0.5
+
+# Several people, at the bad end of what NiTE 2 is seen to do (no published figures): slow to
+# find a newcomer, quick to drop a hidden person, merges more often, longer and more blended.
+detection_delay: 2.0         # s in view before a person who entered is tracked
+occlusion_lost_fraction: 0.3 # mostly hidden below this share of the person's pixels ...
+occlusion_lost_time: 0.2     # s ... for this long: tracking lost
+merge_distance: 0.6          # m between torsos: two people may be one user
+merge_rate: 0.6              # 1/s, onsets of a merge while that close
+merge_mean_duration: 2.5     # s, mean duration of a merge
+merge_blend: 0.5             # the merged skeleton halfway between the two people

@@ -50,3 +50,13 @@ hidden_confidence: 0.5
 # Back views: [O12] reports left/right confusions when the person turns away; some back views
 # are kept (mirror_probability < 1).
 mirror_probability: 0.7
+
+# Several people: the papers above watch one person; these are the default profile's values
+# (what NiTE 2 is seen to do, no published figures), set here so that the profile shows them.
+detection_delay: 1.0         # s in view before a person who entered is tracked
+occlusion_lost_fraction: 0.2 # mostly hidden below this share of the person's pixels ...
+occlusion_lost_time: 0.3     # s ... for this long: tracking lost
+merge_distance: 0.5          # m between torsos: two people may be one user
+merge_rate: 0.3              # 1/s, onsets of a merge while that close
+merge_mean_duration: 1.5     # s, mean duration of a merge
+merge_blend: 0.3             # the merged skeleton pulled this fraction towards the other person

@@ -8,7 +8,9 @@
   <arg name="errors" default="default"
        doc="NiTE error model of the simulated sensors: a profile (default, literature, harsh: config/nite_error_model_NAME.yaml) or a .yaml file"/>
   <arg name="motion" default="builtin:demo"
-       doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo) or a BVH file"/>
+       doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo, walk_line) or a BVH file"/>
+  <arg name="scene" default=""
+       doc="several people instead of motion: a scene file, or NAME for config/scene_NAME.yaml (two_people_crossing, experimenter_walks_in, three_people); empty: motion"/>
   <arg name="seed" default="1" doc="random seed of the sensors' errors"/>
   <arg name="rate" default="0" doc="rate of every sensor in Hz; 0 keeps the rig file's (30), 20 is the paper's"/>
   <arg name="depth" default="false" doc="also publish each sensor's depth/image_raw (16UC1, mm) and depth/camera_info"/>
@@ -33,6 +35,7 @@
     <param name="rig" value="$(arg rig)"/>
     <param name="errors" value="$(arg errors)"/>
     <param name="motion" value="$(arg motion)"/>
+    <param name="scene" value="$(arg scene)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="depth" value="$(arg depth)"/>

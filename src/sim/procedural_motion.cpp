@@ -14,7 +14,8 @@ namespace skeleton_fusion::sim {
 
 namespace {
 const std::vector<std::string> kMotionNames = {"walk_circle", "turn_in_place", "squats",      "arms",
-                                               "bend_to_floor", "random_poses", "demo",   "walk_line"};
+                                               "bend_to_floor", "random_poses", "demo",   "walk_line",
+                                               "visit"};
 
 // --- Locomotion ------------------------------------------------------------------------------
 constexpr double kGaitStartTime = 0.5;   // s of weight shift before the first step (and settling after)
@@ -35,6 +36,9 @@ constexpr double kWalkTrunkLean = 0.05;  // rad forwards
 constexpr double kMinWalkingSpeed = 0.5, kMaxWalkingSpeed = 1.2;
 constexpr double kMinCircleRadius = 0.5, kMaxCircleRadius = 1.5;  // m
 constexpr double kWalkLineDefaultLength = 3.0;  // m: across a 3-sensor rig's shared view
+constexpr double kVisitWalk = 1.5;          // m walked in, and out again
+constexpr double kVisitDefaultStand = 5.0;  // s standing at the origin
+constexpr double kMinVisitStand = 1.0;      // s
 constexpr double kTurnRate = M_PI / 3.0;   // rad/s cruising (60 deg/s)
 constexpr double kTurnStepPeriod = 0.5;    // s between the lift-offs of alternate feet
 constexpr double kDemoTurnAngle = 2.75 * M_PI;  // nominal: a full turn and three quarters, to face +x
@@ -234,23 +238,30 @@ double walkLineDefaultDuration(const ProceduralOptions& options) {
   return kWalkLineDefaultLength / options.walking_speed + kWalkStartStopTime;
 }
 
-// Straight ahead along +x, the walk's middle at the origin: it starts at (-d / 2, 0) and ends at
-// (d / 2, 0), d the distance the cruise profile covers (as walk_circle's).
-Clip walkLine(const ProceduralOptions& options, double duration) {
+// Straight ahead from `start` for `duration`, covering the cruise profile's distance (as
+// walk_circle's).
+Clip walkLine(const ProceduralOptions& options, double duration, const Stance& start) {
   const double speed = options.walking_speed;
   requireWalkingSpeed("walk_line", speed);
   requireDuration("walk_line", duration, kWalkStartStopTime + kCruiseRampTime);
   const double move_time = duration - (2.0 * kGaitStartTime + kGaitSettleTime);
   SteppingGaitParams params;
   params.profile = CruiseProfile(speed, move_time, kCruiseRampTime);
-  const double half_length = params.profile.totalDistance() / 2.0;
-  params.path = [half_length](double distance) {
-    Stance stance;
-    stance.position = Eigen::Vector2d(distance - half_length, 0.0);
+  params.path = [start](double distance) {
+    Stance stance = start;
+    stance.position += distance * forwardOf(start.heading);
     return stance;
   };
   setWalkingStyle(options, &params);
   return gaitClip(std::move(params), duration, options.proportions);
+}
+
+// walk_line's start: half its distance behind the origin, facing +x.
+Stance lineStart(const ProceduralOptions& options, double duration) {
+  const double move_time = duration - (2.0 * kGaitStartTime + kGaitSettleTime);
+  Stance stance;
+  stance.position.x() = -CruiseProfile(options.walking_speed, move_time, kCruiseRampTime).totalDistance() / 2.0;
+  return stance;
 }
 
 double turnDefaultDuration(double angle) {
@@ -447,10 +458,11 @@ std::vector<std::pair<std::string, Clip>> demoClips(const ProceduralOptions& opt
   return parts;
 }
 
-Clip demo(const ProceduralOptions& options) {
+// The clips one after the other (each begins where the previous one ended).
+Clip sequence(const std::vector<Clip>& clips) {
   std::vector<std::pair<double, Clip>> parts;  // start time, clip
   double start = 0.0;
-  for (auto& [name, clip] : demoClips(options)) {
+  for (const Clip& clip : clips) {
     parts.emplace_back(start, clip);
     start += clip.duration;
   }
@@ -464,6 +476,29 @@ Clip demo(const ProceduralOptions& options) {
     return parts.back().second.pose(parts.back().second.duration);
   };
   return whole;
+}
+
+Clip demo(const ProceduralOptions& options) {
+  std::vector<Clip> clips;
+  for (auto& part : demoClips(options)) clips.push_back(std::move(part.second));
+  return sequence(clips);
+}
+
+// visit: in from (-kVisitWalk, 0) to the origin facing +x, standing there, a half turn to the
+// left, and back out to where it came from.
+Clip visit(const ProceduralOptions& options) {
+  const double walk = onFrameGrid(kVisitWalk / options.walking_speed + kWalkStartStopTime, options.rate);
+  const double turn = onFrameGrid(turnDefaultDuration(M_PI), options.rate);
+  const double stand = onFrameGrid(options.duration > 0.0 ? options.duration - 2.0 * walk - turn
+                                                          : kVisitDefaultStand, options.rate);
+  requireDuration("visit", 2.0 * walk + turn + stand, 2.0 * walk + turn + kMinVisitStand);
+  Stance outside;
+  outside.position.x() = -kVisitWalk;
+  const Clip in = walkLine(options, walk, outside);
+  const BodyPose standing = standingPose(in.end, options.proportions);
+  const Clip still = plantedClip(stand, in.end, options.proportions, {{0.0, standing}, {stand, standing}});
+  const Clip round = turnInPlace(options, turn, M_PI, still.end);
+  return sequence({in, still, round, walkLine(options, walk, round.end)});
 }
 
 void validate(const ProceduralOptions& options) {
@@ -499,7 +534,11 @@ Clip clipNamed(const std::string& name, const ProceduralOptions& options) {
   if (name == "bend_to_floor") return bendToFloor(options, duration_or(kBendDefaultDuration), origin);
   if (name == "random_poses") return randomPoses(options, duration_or(kRandomDefaultDuration), origin);
   if (name == "demo") return demo(options);
-  if (name == "walk_line") return walkLine(options, duration_or(walkLineDefaultDuration(options)));
+  if (name == "walk_line") {
+    const double duration = duration_or(walkLineDefaultDuration(options));
+    return walkLine(options, duration, lineStart(options, duration));
+  }
+  if (name == "visit") return visit(options);
   std::string known;
   for (const std::string& motion : kMotionNames) known += (known.empty() ? "" : ", ") + motion;
   throw std::invalid_argument("unknown procedural motion '" + name + "'; known: " + known);

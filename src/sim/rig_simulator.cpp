@@ -180,7 +180,8 @@ bool RigSimulator::next(SensorCapture* capture) {
         visible += owner_[pixel] == static_cast<int>(i) && inRange(depth.depth[pixel], config);
       }
       view.visible_pixels = visible;
-      view.visible_fraction = alone > 0 ? static_cast<double>(visible) / alone : 0.0;
+      // Nothing of them in the image: nothing of them hidden either.
+      view.visible_fraction = alone > 0 ? static_cast<double>(visible) / alone : 1.0;
     }
     views.push_back(view);
   }
@@ -191,7 +192,11 @@ bool RigSimulator::next(SensorCapture* capture) {
   NiteFrame frame = trackers_[sensor].observe(earliest, views, depth);
   capture->users = std::move(frame.users);
   capture->person_labels.assign(people_.size(), 0);
-  for (size_t i = 0; i < present.size(); ++i) capture->person_labels[present[i].person] = frame.labels[i];
+  capture->person_visible_fraction.assign(people_.size(), 0.0);
+  for (size_t i = 0; i < present.size(); ++i) {
+    capture->person_labels[present[i].person] = frame.labels[i];
+    capture->person_visible_fraction[present[i].person] = views[i].visible_fraction;
+  }
   capture->width = depth.width;
   capture->height = depth.height;
   segment(depth, config, frame.labels, &capture->user_map);

@@ -443,3 +443,149 @@ TEST(NiteErrorModel, EveryShippedProfileLoadsAndSetsWhatItSays) {
   EXPECT_DOUBLE_EQ(NiteErrorParams().burst_rate, 0.0);
   EXPECT_DOUBLE_EQ(NiteErrorParams().jitter_axial_ratio, 1.0);
 }
+
+// --- Several people ----------------------------------------------------------------------------
+
+namespace {
+PersonView viewOf(int person, const core::Skeleton& truth, bool from_start = true) {
+  PersonView view;
+  view.person = person;
+  view.truth = truth;
+  view.present_from_start = from_start;
+  return view;
+}
+
+const NiteOutput* userOfPerson(const NiteFrame& frame, int person) {
+  for (const NiteOutput& user : frame.users) {
+    if (user.person == person) return &user;
+  }
+  return nullptr;
+}
+}  // namespace
+
+TEST(NiteErrorModel, UserIdsAreEachSensorsOwnAndALostPersonComesBackWithANewOne) {
+  const NiteErrorParams params = quiet();
+  // Two people on the x axis; a sensor on each side numbers the nearer one first.
+  NiteErrorModel front(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1, 1);
+  NiteErrorModel back(params, sensorAt({-2.5, 0.0, 1.2}), 0.5, 5.0, 2, 1);
+  const std::vector<PersonView> people = {viewOf(0, standing({0.6, 0.3, 0}, 0.0)),
+                                          viewOf(1, standing({-0.6, -0.3, 0}, 0.0))};
+  const DepthImage depth = emptyDepth();
+  const NiteFrame seen_front = front.observe(0.0, people, depth);
+  const NiteFrame seen_back = back.observe(0.0, people, depth);
+  ASSERT_EQ(seen_front.users.size(), 2u);
+  ASSERT_EQ(seen_back.users.size(), 2u);
+  EXPECT_EQ(userOfPerson(seen_front, 0)->user_id, 1);
+  EXPECT_EQ(userOfPerson(seen_front, 1)->user_id, 2);
+  EXPECT_EQ(userOfPerson(seen_back, 0)->user_id, 2);
+  EXPECT_EQ(userOfPerson(seen_back, 1)->user_id, 1);
+  EXPECT_EQ(seen_front.labels, (std::vector<uint16_t>{1, 2}));
+
+  // Person 0 steps out of view, then back: not tracked for reacquire_delay, then a new id (3),
+  // not their old one, while person 1 keeps 2.
+  std::vector<PersonView> away = people;
+  away[0].truth = standing({0.0, 6.0, 0}, 0.0);
+  const NiteFrame gone = front.observe(0.5, away, depth);
+  ASSERT_EQ(gone.users.size(), 1u);
+  EXPECT_EQ(gone.users[0].person, 1);
+  EXPECT_EQ(gone.users[0].user_id, 2);
+  EXPECT_EQ(front.observe(1.0, people, depth).users.size(), 1u);
+  EXPECT_EQ(front.observe(1.0 + params.reacquire_delay - 0.05, people, depth).users.size(), 1u);
+  const NiteFrame again = front.observe(1.0 + params.reacquire_delay, people, depth);
+  ASSERT_EQ(again.users.size(), 2u);
+  EXPECT_EQ(userOfPerson(again, 0)->user_id, 3);
+  EXPECT_EQ(userOfPerson(again, 1)->user_id, 2);
+  EXPECT_EQ(again.users[0].user_id, 2);  // in ascending id
+}
+
+TEST(NiteErrorModel, APersonWhoEntersIsTrackedOnlyAfterTheDetectionDelay) {
+  NiteErrorParams params = quiet();
+  params.detection_delay = 1.5;
+  NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1, 1);
+  const DepthImage depth = emptyDepth();
+  const PersonView subject = viewOf(0, standing({0.0, 0.4, 0}, 0.0));
+  const PersonView newcomer = viewOf(1, standing({0.0, -0.6, 0}, 0.0), /*from_start=*/false);
+  EXPECT_EQ(model.observe(0.0, {subject}, depth).users.size(), 1u);  // there from the start
+  int tracked_frames = 0;
+  for (int f = 0; f <= 90; ++f) {  // 30 Hz, from t = 1 s, for 3 s
+    const double t = 1.0 + f / 30.0;
+    const NiteFrame frame = model.observe(t, {subject, newcomer}, depth);
+    EXPECT_EQ(frame.labels[1], 2);  // labelled in the user map at once ...
+    const bool tracked = userOfPerson(frame, 1) != nullptr;
+    EXPECT_EQ(tracked, t - 1.0 >= 1.5 - 1e-9) << "t = " << t;  // ... tracked after the delay
+    tracked_frames += tracked;
+  }
+  EXPECT_EQ(tracked_frames, 46);  // t = 2.5 .. 4.0 s
+}
+
+TEST(NiteErrorModel, TwoPeopleMergeOnlyWhenCloseIntoOneUserBlendingThem) {
+  NiteErrorParams params = quiet();
+  params.merge_rate = 50.0;            // a merge within a frame or two once they are close ...
+  params.merge_mean_duration = 600.0;  // ... that lasts while they stay close
+  params.merge_blend = 0.25;
+  params.mirror_probability = 0.0;
+  const DepthImage depth = emptyDepth();
+  // 0.8 m apart: never merged.
+  NiteErrorModel apart(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1, 1);
+  for (int f = 0; f < 300; ++f) {
+    const NiteFrame frame = apart.observe(f / 30.0, {viewOf(0, standing({0, 0.4, 0}, 0.0)),
+                                                     viewOf(1, standing({0, -0.4, 0}, 0.0))}, depth);
+    ASSERT_EQ(frame.users.size(), 2u) << "frame " << f;
+    EXPECT_NE(frame.labels[0], frame.labels[1]);
+  }
+  // 0.4 m apart (under merge_distance, 0.5 m): one user, one label, the skeleton of the more
+  // visible person moved a quarter of the way to the other's.
+  NiteErrorModel close(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1, 1);
+  PersonView near_one = viewOf(0, standing({0, 0.2, 0}, 0.0));
+  PersonView far_one = viewOf(1, standing({0, -0.2, 0}, 0.0));
+  near_one.visible_pixels = 900;
+  far_one.visible_pixels = 500;
+  int merged_frames = 0;
+  for (int f = 0; f < 30; ++f) {
+    const NiteFrame frame = close.observe(f / 30.0, {near_one, far_one}, depth);
+    if (frame.users.size() != 1u) continue;
+    ++merged_frames;
+    EXPECT_EQ(frame.labels[0], frame.labels[1]);
+    EXPECT_EQ(frame.users[0].person, 0);
+    EXPECT_EQ(frame.users[0].merged_person, 1);
+    const core::PinholeCamera camera = sensorAt({2.5, 0.0, 1.2});
+    const Eigen::Vector3d expected = camera.toCamera(near_one.truth.positions[core::kHead] +
+                                                     0.25 * (far_one.truth.positions[core::kHead] -
+                                                             near_one.truth.positions[core::kHead]));
+    EXPECT_NEAR((frame.users[0].skeleton.positions[core::kHead] - expected).norm(), 0.0, 1e-9);
+  }
+  EXPECT_GE(merged_frames, 27);  // from the second or third frame on
+  // They move apart: the merge ends, and the absorbed person comes back with a new id after the
+  // reacquire delay.
+  far_one.truth = standing({0, -0.9, 0}, 0.0);
+  const NiteFrame split = close.observe(1.0, {near_one, far_one}, depth);
+  EXPECT_EQ(split.users.size(), 1u);
+  EXPECT_NE(split.labels[0], split.labels[1]);
+  const NiteFrame back = close.observe(1.0 + params.reacquire_delay, {near_one, far_one}, depth);
+  ASSERT_EQ(back.users.size(), 2u);
+  EXPECT_EQ(userOfPerson(back, 1)->user_id, 3);
+}
+
+TEST(NiteErrorModel, AMostlyHiddenPersonLosesTrackingAfterTheOcclusionTime) {
+  NiteErrorParams params = quiet();
+  params.occlusion_lost_fraction = 0.2;
+  params.occlusion_lost_time = 0.3;
+  NiteErrorModel model(params, sensorAt({2.5, 0.0, 1.2}), 0.5, 5.0, 1, 1);
+  const DepthImage depth = emptyDepth();
+  PersonView front = viewOf(0, standing({0.5, 0, 0}, 0.0));
+  PersonView behind = viewOf(1, standing({-0.5, 0, 0}, 0.0));
+  EXPECT_EQ(model.observe(0.0, {front, behind}, depth).users.size(), 2u);
+  behind.visible_fraction = 0.25;  // partly hidden: kept
+  EXPECT_EQ(model.observe(0.1, {front, behind}, depth).users.size(), 2u);
+  behind.visible_fraction = 0.1;   // mostly hidden from t = 0.2 s
+  for (double t : {0.2, 0.3, 0.4, 0.45}) {
+    EXPECT_EQ(model.observe(t, {front, behind}, depth).users.size(), 2u) << "t = " << t;
+  }
+  EXPECT_EQ(model.observe(0.5, {front, behind}, depth).users.size(), 1u);
+  // Still hidden: not found again however long; seen again: found after the reacquire delay.
+  EXPECT_EQ(model.observe(2.0, {front, behind}, depth).users.size(), 1u);
+  behind.visible_fraction = 1.0;
+  EXPECT_EQ(model.observe(2.5, {front, behind}, depth).users.size(), 1u);
+  EXPECT_EQ(model.observe(3.0, {front, behind}, depth).users.size(), 1u);
+  EXPECT_EQ(model.observe(2.5 + params.reacquire_delay, {front, behind}, depth).users.size(), 2u);
+}

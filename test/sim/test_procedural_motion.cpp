@@ -298,7 +298,8 @@ TEST(KinematicBody, LegReachingStretchesTowardsATargetOutOfReach) {
 
 TEST(ProceduralMotion, ListsItsMotions) {
   const std::vector<std::string> expected = {"walk_circle", "turn_in_place", "squats",      "arms",
-                                             "bend_to_floor", "random_poses", "demo",   "walk_line"};
+                                             "bend_to_floor", "random_poses", "demo",   "walk_line",
+                                             "visit"};
   EXPECT_EQ(proceduralMotionNames(), expected);
 }
 

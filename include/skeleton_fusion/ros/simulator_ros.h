@@ -4,11 +4,13 @@
 //   ~errors       (string) NiTE error model: a file, or a profile (default, literature,
 //                          harsh: config/nite_error_model_NAME.yaml)   default
 //   ~motion       (string) FILE.bvh or builtin:NAME      builtin:demo
+//   ~scene        (string) several people instead: a scene file, or NAME for the package's
+//                          config/scene_NAME.yaml (e.g. two_people_crossing)   ""
 //   ~seed         (int)    random seed                   1
 //   ~rate         (double) Hz of every sensor; 0 = the rig file's   0
 //   ~depth        (bool)   publish <sensor>/depth/image_raw (16UC1 mm) and depth/camera_info  false
 //   ~mocap_rate   (double) Hz of /mocap/skeletons        120
-//   ~loop         (bool)   start again when the motion ends  true
+//   ~loop         (bool)   start again when the motion (scene) ends  true
 //   ~frame_prefix (string) prefix of every frame (world, sensors), e.g. rigA/   ""
 //   ~bvh_map (string) YAML joint map of a BVH motion ("": the built-in CMU maps), ~bvh_scale
 //   (double) m per BVH unit (0.056444, CMU's), ~bvh_positions (auto|absolute|relative: how

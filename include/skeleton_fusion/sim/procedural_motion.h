@@ -30,6 +30,10 @@
 //                  origin: from (-d / 2, 0) to (d / 2, 0), d = walking_speed x (duration -
 //                  kWalkStartStopTime), with walk_circle's steps and ramps (default 6.5 s: 3 m
 //                  at 1 m/s). A scene's placement moves and turns it (sim/scene.h).
+//   visit          someone coming by: walks 1.5 m in along +x from (-1.5, 0) to the origin,
+//                  stands there, turns round to the left and walks back out to (-1.5, 0)
+//                  (default 21.5 s, 5 s of it standing; a given duration sets the standing
+//                  time, at least 1 s).
 //
 // Frames: the duration is rounded to whole frame periods, N = round(duration x rate); the motion
 // has N + 1 frames, at t = k / rate, the first and the last in the rest pose.

@@ -41,8 +41,11 @@ struct SensorCapture {
   std::vector<uint8_t> user_map;
   DepthImage depth;            // noisy depth (m), when SimulatorOptions::depth_images
   // SIMULATION TRUTH ONLY (tests, statistics), never for the fusion: per person of the scene,
-  // the label of their pixels in user_map (0: absent).
+  // the label of their pixels in user_map (0: absent), and the share of their pixels (rendered
+  // alone) that are in front of everyone else (1 with one person or none of them in the image;
+  // 0 when absent).
   std::vector<uint16_t> person_labels;
+  std::vector<double> person_visible_fraction;
 };
 
 // A person present at an instant, with their true skeleton (world frame).

@@ -19,8 +19,8 @@ constexpr int kMaxScenePeople = 6;
 
 struct ScenePerson {
   std::string motion = "builtin:demo";  // builtin:NAME or FILE.bvh (relative: to the scene file)
-  double motion_duration = 0.0;         // s; 0: the motion's own (a built-in made so long, a
-                                        // BVH clip cut, as --duration)
+  double motion_duration = 0.0;         // s; 0: the motion's own; as --duration: longer makes a
+                                        // built-in so long, shorter is the motion's beginning
   double offset = 0.0;                  // s into the motion at the person's start
   double x = 0.0, y = 0.0;              // m, where the motion's origin goes in the world frame
   double heading = 0.0;                 // degrees, the motion turned about the vertical axis
