@@ -2,7 +2,7 @@
   <!-- The whole package on the simulated 3-Xtion rig: the simulator and the fusion in one
        nodelet manager (zero-copy), and rviz. -->
   <arg name="motion" default="builtin:demo"
-       doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo) or a BVH file"/>
+       doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo, walk_line, visit) or a BVH file"/>
   <arg name="seed" default="1" doc="random seed of the simulated sensors' errors"/>
   <arg name="rig" default="$(find skeleton_fusion)/config/rig_3_xtion.yaml" doc="rig file"/>
   <arg name="errors" default="default"

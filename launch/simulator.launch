@@ -8,7 +8,7 @@
   <arg name="errors" default="default"
        doc="NiTE error model of the simulated sensors: a profile (default, literature, harsh: config/nite_error_model_NAME.yaml) or a .yaml file"/>
   <arg name="motion" default="builtin:demo"
-       doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo, walk_line) or a BVH file"/>
+       doc="builtin:NAME (walk_circle, turn_in_place, squats, arms, bend_to_floor, random_poses, demo, walk_line, visit) or a BVH file"/>
   <arg name="scene" default=""
        doc="several people instead of motion: a scene file, or NAME for config/scene_NAME.yaml (two_people_crossing, experimenter_walks_in, three_people); empty: motion"/>
   <arg name="seed" default="1" doc="random seed of the sensors' errors"/>

@@ -30,7 +30,7 @@ class SimulationOptions {
                         "the rig: each sensor's name, pose, intrinsics, resolution, range, rate");
     options.texts("motion", &spec->motions, "builtin:NAME|FILE.bvh",
                   "a person's motion: builtin:walk_circle, turn_in_place, squats, arms, "
-                  "bend_to_floor, random_poses, demo or walk_line, or a BVH file; once per person "
+                  "bend_to_floor, random_poses, demo, walk_line or visit, or a BVH file; once per person "
                   "(at most 6, side by side 1 m apart along y)");
     options.text("scene", &spec->scene_file, "FILE|NAME",
                  "the people, their motions, places and times: a scene file, or NAME for the "
