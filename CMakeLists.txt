@@ -291,6 +291,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_bag_fusion PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+  # Several people end to end on the built-in scenes (about 20 s).
+  catkin_add_gtest(test_several_people test/ros/test_several_people.cpp)
+  target_link_libraries(test_several_people skeleton_fusion_bag_tools gtest_main)
+  target_compile_definitions(test_several_people PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
   catkin_add_gtest(test_bag_evaluation test/ros/test_bag_evaluation.cpp)
   target_link_libraries(test_bag_evaluation skeleton_fusion_bag_tools gtest_main)
   target_compile_definitions(test_bag_evaluation PRIVATE

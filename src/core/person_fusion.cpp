@@ -13,6 +13,13 @@ namespace {
 constexpr double kNearestTracked = 0.5;
 constexpr double kFarthestTracked = 4.5;
 
+// A user's mask that covers more than this share of where another track's body would show
+// (and its own would not) holds both people: NiTE merged them.
+constexpr double kMergedShare = 0.5;
+constexpr int kLeastEvidencePixels = 30;
+// An ambiguous skeleton's joints count as NiTE's inferred ones (below kTrackedConfidence).
+constexpr double kMergedConfidence = 0.5;
+
 // OpenCV's view of a mask's pixels (no copy).
 cv::Mat pixelsOf(const BinaryMask& mask) {
   return cv::Mat(mask.height, mask.width, CV_8UC1, const_cast<uint8_t*>(mask.pixels.data()));
@@ -44,6 +51,16 @@ std::vector<PersonEstimate> PersonFusion::process(double stamp,
   for (size_t t = 0; t < tracks_.size(); ++t) {
     Track& track = tracks_[t];
     std::vector<UnclaimedSkeleton> seen;  // this frame's skeletons of the person
+    // The joints some clear (not ambiguous) skeleton of this person tracks this frame.
+    tracked_clearly_.fill(false);
+    for (size_t s = 0; s < frames.size(); ++s) {
+      for (size_t u = 0; u < claims_[s].size(); ++u) {
+        if (claims_[s][u].track != static_cast<int>(t) || claims_[s][u].ambiguous) continue;
+        const Skeleton& skeleton = frames[s].users[u].skeleton;
+        for (int j = 0; j < kJointCount; ++j)
+          tracked_clearly_[j] = tracked_clearly_[j] || skeleton.confidences[j] >= kTrackedConfidence;
+      }
+    }
     for (size_t s = 0; s < frames.size(); ++s) {
       inputFor(static_cast<int>(t), frames[s], static_cast<int>(s), claims_[s], &inputs_[s]);
       if (inputs_[s].has_skeleton) seen.push_back({static_cast<int>(s), 0, bodyAnchors(inputs_[s].skeleton)});
@@ -52,6 +69,8 @@ std::vector<PersonEstimate> PersonFusion::process(double stamp,
     if (!seen.empty()) track.last_seen = std::max(track.last_seen, stamp);
     if (estimate.output.valid) {
       track.anchors = bodyAnchors(estimate.output.skeleton);
+      track.estimate = estimate.output.skeleton;
+      track.has_estimate = true;
     } else if (!seen.empty()) {
       track.anchors = meanAnchors(seen);
     }
@@ -69,15 +88,15 @@ std::vector<PersonEstimate> PersonFusion::process(double stamp,
 }
 
 void PersonFusion::associate(const std::vector<SensorFrame>& frames,
-                             std::vector<std::vector<int>>* claims) {
+                             std::vector<std::vector<Claim>>* claims) {
   std::vector<BodyAnchors> track_anchors;
   for (const Track& track : tracks_) track_anchors.push_back(track.anchors);
   claims->resize(frames.size());
   std::vector<BodyAnchors> skeletons;
   std::vector<int> skeleton_user;
   for (size_t s = 0; s < frames.size(); ++s) {
-    std::vector<int>& claim = (*claims)[s];
-    claim.assign(frames[s].present ? frames[s].users.size() : 0, -1);
+    std::vector<Claim>& claim = (*claims)[s];
+    claim.assign(frames[s].present ? frames[s].users.size() : 0, Claim());
     skeletons.clear();
     skeleton_user.clear();
     for (size_t u = 0; u < claim.size(); ++u) {
@@ -87,20 +106,62 @@ void PersonFusion::associate(const std::vector<SensorFrame>& frames,
     }
     const std::vector<int> track_of =
         associateSkeletons(track_anchors, skeletons, params_.tracking.association_gate);
+    // NiTE may take two people close together for one user: one label over both, its skeleton
+    // pulled between them, while this sensor gives the other person no user of their own. Such
+    // a skeleton is ambiguous: its track takes it as guessed joints (NiTE's inferred
+    // confidence), without its mask, and it starts no track.
+    std::vector<bool> track_served(tracks_.size(), false);
+    for (int track : track_of)
+      if (track >= 0) track_served[track] = true;
+    const double gate = params_.tracking.association_gate;
     for (size_t k = 0; k < track_of.size(); ++k) {
-      claim[skeleton_user[k]] = track_of[k];
-      if (track_of[k] >= 0) ++stats_.associated;
+      Claim& taken = claim[skeleton_user[k]];
+      taken.track = track_of[k];
+      const int taken_by = taken.track;
+      if (taken_by < 0) continue;
+      for (size_t other = 0; other < tracks_.size(); ++other) {
+        if (static_cast<int>(other) == taken_by || track_served[other]) continue;
+        const double distance = anchorDistance(skeletons[k], track_anchors[other]);
+        if (distance > 2.0 * gate) continue;
+        const SensorUser& user = frames[s].users[skeleton_user[k]];
+        const bool merged = user.mask.empty()
+                                ? distance <= gate
+                                : maskCoversOtherPerson(frames[s].camera, user.mask,
+                                                        tracks_[taken_by], tracks_[other]);
+        if (merged) {
+          taken.ambiguous = true;
+          break;
+        }
+      }
+      ++(taken.ambiguous ? stats_.ambiguous : stats_.associated);
     }
   }
 }
 
+bool PersonFusion::maskCoversOtherPerson(const PinholeCamera& camera, const BinaryMask& mask,
+                                         const Track& own, const Track& other) {
+  if (!own.has_estimate || !other.has_estimate) return false;
+  own_silhouette_ = renderer_.renderMask(own.estimate, camera);
+  other_silhouette_ = renderer_.renderMask(other.estimate, camera);
+  if (own_silhouette_.width != mask.width || own_silhouette_.height != mask.height) return false;
+  // Where the other person would show and this one would not.
+  cv::Mat others_own_pixels;
+  cv::bitwise_and(pixelsOf(other_silhouette_), 1 - pixelsOf(own_silhouette_), others_own_pixels);
+  const int exclusive = cv::countNonZero(others_own_pixels);
+  // Too little of them shows beside this person (hidden behind, or far off): no evidence.
+  if (exclusive < kLeastEvidencePixels) return false;
+  cv::Mat covered;
+  cv::bitwise_and(others_own_pixels, pixelsOf(mask), covered);
+  return cv::countNonZero(covered) > kMergedShare * exclusive;
+}
+
 void PersonFusion::startTracks(double stamp, const std::vector<SensorFrame>& frames,
-                               std::vector<std::vector<int>>* claims) {
+                               std::vector<std::vector<Claim>>* claims) {
   std::vector<UnclaimedSkeleton> unclaimed;
   for (size_t s = 0; s < frames.size(); ++s) {
     for (size_t u = 0; u < (*claims)[s].size(); ++u) {
       const SensorUser& user = frames[s].users[u];
-      if (!user.has_skeleton || (*claims)[s][u] >= 0) continue;
+      if (!user.has_skeleton || (*claims)[s][u].track >= 0) continue;
       unclaimed.push_back({static_cast<int>(s), static_cast<int>(u), bodyAnchors(user.skeleton)});
     }
   }
@@ -131,7 +192,7 @@ void PersonFusion::startTracks(double stamp, const std::vector<SensorFrame>& fra
     track.last_seen = stamp;
     track.user_of_sensor.assign(frames.size(), 0);
     const int index = static_cast<int>(tracks_.size());
-    for (const UnclaimedSkeleton& member : group) (*claims)[member.sensor][member.user] = index;
+    for (const UnclaimedSkeleton& member : group) (*claims)[member.sensor][member.user].track = index;
     claimed += static_cast<long>(group.size());
     tracks_.push_back(std::move(track));
     ++stats_.started;
@@ -158,7 +219,7 @@ int PersonFusion::sensorsRequired(const std::vector<SensorFrame>& frames,
 }
 
 void PersonFusion::inputFor(int track_index, const SensorFrame& frame, int sensor,
-                            const std::vector<int>& claims, SensorInput* input) {
+                            const std::vector<Claim>& claims, SensorInput* input) {
   Track& track = tracks_[track_index];
   input->has_skeleton = false;
   input->mask = BinaryMask();
@@ -170,7 +231,7 @@ void PersonFusion::inputFor(int track_index, const SensorFrame& frame, int senso
   // had (NiTE may segment a user in frames without a skeleton).
   int mine = -1;
   for (size_t u = 0; u < claims.size(); ++u)
-    if (claims[u] == track_index) mine = static_cast<int>(u);
+    if (claims[u].track == track_index) mine = static_cast<int>(u);
   if (mine < 0 && track.user_of_sensor[sensor] > 0) {
     for (size_t u = 0; u < frame.users.size(); ++u)
       if (!frame.users[u].has_skeleton && frame.users[u].user_id == track.user_of_sensor[sensor]) {
@@ -180,7 +241,19 @@ void PersonFusion::inputFor(int track_index, const SensorFrame& frame, int senso
   if (mine < 0) return;
   const SensorUser& user = frame.users[mine];
   track.user_of_sensor[sensor] = user.user_id;
-  input->has_skeleton = claims[mine] == track_index;
+  if (claims[mine].ambiguous) {
+    // Pulled towards the other person, yet often the best there is of this one (a sensor that
+    // tells them apart may see this one hidden behind the other): it gives only the joints no
+    // clear skeleton tracks, as guessed ones.
+    input->has_skeleton = true;
+    input->skeleton = user.skeleton;
+    for (int j = 0; j < kJointCount; ++j) {
+      double& confidence = input->skeleton.confidences[j];
+      confidence = tracked_clearly_[j] ? 0.0 : std::min(confidence, kMergedConfidence);
+    }
+    return;  // its mask holds two people
+  }
+  input->has_skeleton = claims[mine].track == track_index;
   if (input->has_skeleton) input->skeleton = user.skeleton;
   input->mask = user.mask;
   // The others' pixels: everybody's but this user's (a subset of everybody's).

@@ -86,8 +86,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "fuse_bag: %ld skeletons fused without a mask; the first: %s\n",
                    summary.unmasked_skeletons, summary.first_unmasked_skeleton.c_str());
     }
-    std::fprintf(stderr, "fuse_bag: %ld tracks started, %ld ended\n", summary.tracking.started,
-                 summary.tracking.ended);
+    std::fprintf(stderr,
+                 "fuse_bag: %ld tracks started, %ld ended; %ld sensor skeletons associated, %ld "
+                 "ambiguous (one user over two people), %ld unclaimed\n",
+                 summary.tracking.started, summary.tracking.ended, summary.tracking.associated,
+                 summary.tracking.ambiguous, summary.tracking.rejected);
     if (summary.withheld_joints > 0) {
       std::fprintf(stderr, "fuse_bag: %ld fused joints withheld by the last check\n",
                    summary.withheld_joints);

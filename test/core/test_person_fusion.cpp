@@ -195,6 +195,51 @@ TEST(PersonFusion, OneSensorSplittingAPersonInTwoStartsNoSecondTrack) {
   EXPECT_GT(fusion.trackingStats().duplicates, 0);
 }
 
+TEST(PersonFusion, OneUserOverTwoPeopleCostsNoMoreThanLosingThatSensor) {
+  // Two people 0.5 m apart; from frame 40 sensors 0 and 1 merge them into one user (NiTE's
+  // merge): one label over both bodies, its skeleton halfway between, 0.25 m off each. Only
+  // sensor 2 tells them apart. The fusion must do as well as if sensors 0 and 1 saw nobody.
+  SyntheticSceneParams params;
+  params.ring_radius = 3.5;
+  SyntheticPeople scene(2, 0.5, params);
+  PersonFusion merged_fusion(fullMirror()), blind_fusion(fullMirror());
+  double merged_error = 0.0, blind_error = 0.0;
+  auto error = [&](const std::vector<PersonEstimate>& estimates) {
+    double sum = 0.0;
+    for (int person = 0; person < 2; ++person) {
+      double best = 1e9;
+      for (const PersonEstimate& estimate : estimates)
+        best = std::min(best, meanJointError(estimate.output.skeleton, scene.truth()[person]));
+      sum += best;
+    }
+    return sum / 2.0;
+  };
+  for (int f = 0; f < 120; ++f) {
+    std::vector<SensorFrame> merged = scene.next(), blind = merged;
+    for (int k = 0; k < 2 && f >= 40; ++k) {
+      blind[k].users.clear();
+      if (merged[k].users.size() != 2) continue;
+      SensorUser one = merged[k].users[0];
+      const SensorUser& other = merged[k].users[1];
+      for (int j = 0; j < kJointCount; ++j) {
+        one.skeleton.positions[j] = 0.5 * (one.skeleton.positions[j] + other.skeleton.positions[j]);
+      }
+      for (size_t i = 0; i < one.mask.pixels.size(); ++i) one.mask.pixels[i] |= other.mask.pixels[i];
+      merged[k].users = {one};
+    }
+    const auto merged_estimates = merged_fusion.process(scene.stamp(), merged);
+    const auto blind_estimates = blind_fusion.process(scene.stamp(), blind);
+    if (f < 50) continue;
+    ASSERT_EQ(merged_estimates.size(), 2u) << "frame " << f;
+    merged_error += error(merged_estimates);
+    blind_error += error(blind_estimates);
+  }
+  EXPECT_GT(merged_fusion.trackingStats().ambiguous, 120);
+  EXPECT_EQ(merged_fusion.trackingStats().started, 2);
+  EXPECT_LT(merged_error, blind_error * 1.05 + 70 * 0.005)
+      << "mean error " << merged_error / 70 << " m with the merges, " << blind_error / 70 << " m without the sensors";
+}
+
 TEST(PersonFusion, ANewMethodRestartsTheEnginesAndOtherChangesApplyInPlace) {
   PersonFusion fusion(fullMirror());
   SyntheticScene scene;

@@ -6,11 +6,13 @@
 // TrackingParams (FusionParams::tracking) say when tracks start and end.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
 #include "skeleton_fusion/core/fusion_engine.h"
 #include "skeleton_fusion/core/person_association.h"
+#include "skeleton_fusion/core/silhouette_renderer.h"
 #include "skeleton_fusion/core/track_starter.h"
 
 namespace skeleton_fusion::core {
@@ -25,6 +27,7 @@ struct TrackingStats {
   long ended = 0;       // tracks ended (no skeleton for longer than track_max_coast, or a reset)
   long associated = 0;  // sensor skeletons given to a track
   long rejected = 0;    // sensor skeletons no track took and that started none (yet)
+  long ambiguous = 0;   // of those, skeletons of one NiTE user over two people (taken as guessed)
   long duplicates = 0;  // candidates refused for lying within the gate of a live track
   long over_capacity = 0;  // candidates refused because max_tracks were alive
 };
@@ -51,6 +54,8 @@ class PersonFusion {
     int id = 0;
     std::unique_ptr<FusionEngine> engine;
     BodyAnchors anchors;     // where the person was last: the fused estimate, else the sensors'
+    bool has_estimate = false;
+    Skeleton estimate;       // the last valid fused estimate
     double last_seen = 0.0;  // stamp of the last frame with a sensor skeleton of this person
     std::vector<int> user_of_sensor;  // per sensor, its label of this person (0: none yet)
   };
@@ -60,15 +65,24 @@ class PersonFusion {
   FusionStats engineStats() const;
 
  private:
+  // Which track takes a sensor's user this frame.
+  struct Claim {
+    int track = -1;          // index into tracks_; -1: none (it may start a track)
+    bool ambiguous = false;  // one NiTE user over two people (see associate())
+  };
   // Per sensor, per user: the track that takes the user's skeleton this frame.
-  void associate(const std::vector<SensorFrame>& frames, std::vector<std::vector<int>>* claims);
+  void associate(const std::vector<SensorFrame>& frames, std::vector<std::vector<Claim>>* claims);
   void startTracks(double stamp, const std::vector<SensorFrame>& frames,
-                   std::vector<std::vector<int>>* claims);
+                   std::vector<std::vector<Claim>>* claims);
+  // Whether a user's mask covers most of where `other`'s body would show beside `own`'s (the
+  // tracks' last estimates rendered into the sensor): one NiTE user over two people.
+  bool maskCoversOtherPerson(const PinholeCamera& camera, const BinaryMask& mask, const Track& own,
+                             const Track& other);
   // How many sensors must agree for a track to start at `place`.
   int sensorsRequired(const std::vector<SensorFrame>& frames, const Eigen::Vector3d& place) const;
   // What track `track` is given of sensor `sensor`'s frame.
   void inputFor(int track, const SensorFrame& frame, int sensor,
-                const std::vector<int>& claims, SensorInput* input);
+                const std::vector<Claim>& claims, SensorInput* input);
   void endTrack(size_t index);
   // The union of every user's mask of the frame (empty when none has one).
   static void everyonesPixels(const SensorFrame& frame, BinaryMask* everyone);
@@ -83,8 +97,11 @@ class PersonFusion {
   FusionStats ended_engine_stats_;  // of the tracks that ended
 
   // Per-frame scratch.
-  std::vector<std::vector<int>> claims_;
+  std::vector<std::vector<Claim>> claims_;
+  std::array<bool, kJointCount> tracked_clearly_{};  // of the track being given its inputs
   std::vector<BinaryMask> everyone_;  // per sensor, everybody's pixels
+  SilhouetteRenderer renderer_;
+  BinaryMask own_silhouette_, other_silhouette_;
   std::vector<SensorInput> inputs_;
 };
 
