@@ -1,6 +1,8 @@
 // rostest: the fusion nodelet fed by the simulated rig publishes fused skeletons at the
 // sensors' rate, close to the ground truth, with TF frames per joint. Private parameters:
-//   ~duration (s, 6), ~min_rate (Hz, 25), ~max_mpjpe (m), ~track_frame (fused/torso_1)
+//   ~duration (s, 6), ~min_rate (Hz, 25), ~max_mpjpe (m), ~track_frame (fused/torso_1),
+//   ~people (1: every message holds exactly that many tracks once all are tracked, each with
+//   its TF frames, and no track id changes)
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
@@ -8,6 +10,7 @@
 
 #include <deque>
 #include <mutex>
+#include <set>
 
 #include "skeleton_fusion/SkeletonArray.h"
 #include "truth_error.h"
@@ -22,6 +25,8 @@ TEST(FusionGraph, FusedSkeletonsFollowTheGroundTruthAtTheSensorRate) {
   pnh.param("min_rate", min_rate, min_rate);
   pnh.param("max_mpjpe", max_mpjpe, max_mpjpe);
   pnh.param("track_frame", track_frame, track_frame);
+  int people = 1;
+  pnh.param("people", people, people);
 
   std::mutex mutex;
   std::vector<sf::SkeletonArray::ConstPtr> fused;
@@ -54,16 +59,32 @@ TEST(FusionGraph, FusedSkeletonsFollowTheGroundTruthAtTheSensorRate) {
     ASSERT_FALSE(fused.empty()) << "no fused skeleton within 30 s";
     fused.clear();
   }
+  // Several people: wait until every one has a track (their tracks start a few frames apart).
+  while (people > 1 && ros::WallTime::now() - start < ros::WallDuration(30.0)) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!fused.empty() && static_cast<int>(fused.back()->skeletons.size()) == people) break;
+      fused.clear();
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    fused.clear();
+  }
   ros::WallDuration(duration).sleep();
   spinner.stop();
 
   std::lock_guard<std::mutex> lock(mutex);
   const double rate = fused.size() / duration;
   EXPECT_GT(rate, min_rate) << fused.size() << " fused skeletons in " << duration << " s";
+  std::set<int> track_ids;
   for (const auto& message : fused) {
     ASSERT_EQ(message->header.frame_id, "world");
-    ASSERT_EQ(message->skeletons.size(), 1u);
+    ASSERT_EQ(message->skeletons.size(), static_cast<size_t>(people));
+    for (const auto& skeleton : message->skeletons) track_ids.insert(skeleton.user_id);
   }
+  EXPECT_EQ(track_ids.size(), static_cast<size_t>(people)) << "track ids changed while recording";
   // Error of each fused skeleton against the truth interpolated at its stamp.
   const sf::test::TruthError error = sf::test::errorAgainstTruth(fused, truth);
   const int count = error.joints;
@@ -71,8 +92,14 @@ TEST(FusionGraph, FusedSkeletonsFollowTheGroundTruthAtTheSensorRate) {
   const double mpjpe = error.mean;
   EXPECT_LT(mpjpe, max_mpjpe) << "MPJPE " << mpjpe << " m";
   ROS_INFO("fusion graph: %.1f Hz, MPJPE %.1f mm over %d joints", rate, 1e3 * mpjpe, count);
-  EXPECT_TRUE(buffer.canTransform("world", track_frame, ros::Time(0)))
-      << "no TF frame " << track_frame;
+  if (people == 1) {
+    EXPECT_TRUE(buffer.canTransform("world", track_frame, ros::Time(0)))
+        << "no TF frame " << track_frame;
+  }
+  for (int id : track_ids) {
+    const std::string frame = "fused/torso_" + std::to_string(id);
+    EXPECT_TRUE(buffer.canTransform("world", frame, ros::Time(0))) << "no TF frame " << frame;
+  }
 }
 
 int main(int argc, char** argv) {

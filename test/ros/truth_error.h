@@ -1,5 +1,6 @@
 // Test helper: the mean joint error of estimates against ground truth interpolated at their
-// stamps (the evaluation node of a later issue does this properly, with every metric).
+// stamps, each skeleton against its nearest person (the evaluation does this properly, with
+// every metric).
 #pragma once
 
 #include <deque>
@@ -29,12 +30,25 @@ TruthError errorAgainstTruth(const std::vector<EstimatePtr>& estimates,
     if (next >= truth.size() || truth[next - 1]->header.stamp > stamp) continue;
     const ros::Time a = truth[next - 1]->header.stamp, b = truth[next]->header.stamp;
     const double w = (b - a).toSec() > 0.0 ? (stamp - a).toSec() / (b - a).toSec() : 0.0;
-    const core::Skeleton ta = fromMsg(truth[next - 1]->skeletons[0]);
-    const core::Skeleton tb = fromMsg(truth[next]->skeletons[0]);
-    const core::Skeleton fused = fromMsg(estimate->skeletons[0]);
-    for (int joint = 0; joint < core::kJointCount; ++joint) {
-      sum += (fused.positions[joint] - ((1.0 - w) * ta.positions[joint] + w * tb.positions[joint])).norm();
-      ++result.joints;
+    // Each estimated skeleton against the person of the truth it is nearest to (by user_id in
+    // both samples around its stamp).
+    for (const auto& skeleton : estimate->skeletons) {
+      const core::Skeleton fused = fromMsg(skeleton);
+      double best = -1.0;
+      for (const auto& person_a : truth[next - 1]->skeletons) {
+        for (const auto& person_b : truth[next]->skeletons) {
+          if (person_a.user_id != person_b.user_id) continue;
+          const core::Skeleton ta = fromMsg(person_a), tb = fromMsg(person_b);
+          double error = 0.0;
+          for (int joint = 0; joint < core::kJointCount; ++joint) {
+            error += (fused.positions[joint] - ((1.0 - w) * ta.positions[joint] + w * tb.positions[joint])).norm();
+          }
+          if (best < 0.0 || error < best) best = error;
+        }
+      }
+      if (best < 0.0) continue;
+      sum += best;
+      result.joints += core::kJointCount;
     }
   }
   if (result.joints > 0) result.mean = sum / result.joints;
