@@ -135,6 +135,13 @@ int main(int argc, char** argv) {
   }
   try {
     sim::RigSimulator simulator = sim::makeSimulator(spec);
+    if (simulator.personCount() > 1) {
+      // Its engines are one person's; the fusion of several people is PersonFusion's.
+      std::cerr << "fusion_demo: '" << simulator.sceneName() << "' has " << simulator.personCount()
+                << " people; fusion_demo compares the methods on one person. For several, run "
+                   "simulate_rig --scene, fuse_bag and evaluate (or benchmark_accuracy --scenes)\n";
+      return 1;
+    }
     const sim::RigConfig& rig = simulator.rig();
     const sim::Motion& motion = simulator.motion();
     const int sensor_count = static_cast<int>(rig.sensors.size());
