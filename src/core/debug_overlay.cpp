@@ -56,6 +56,12 @@ void drawLabel(cv::Mat* tile, const std::string& name, int tile_width) {
 
 cv::Mat debugOverlay(const std::vector<OverlayView>& views, const Skeleton& skeleton,
                      bool has_skeleton, const SilhouetteRenderer& renderer, int tile_width) {
+  return debugOverlay(views, has_skeleton ? std::vector<Skeleton>{skeleton} : std::vector<Skeleton>(),
+                      renderer, tile_width);
+}
+
+cv::Mat debugOverlay(const std::vector<OverlayView>& views, const std::vector<Skeleton>& skeletons,
+                     const SilhouetteRenderer& renderer, int tile_width) {
   if (tile_width < 1) {
     throw std::invalid_argument("debugOverlay: tile_width " + std::to_string(tile_width) +
                                 " must be at least 1");
@@ -91,9 +97,9 @@ cv::Mat debugOverlay(const std::vector<OverlayView>& views, const Skeleton& skel
     cv::Mat tile = image(cv::Rect(cv::Point(left, 0), sizes[k]));
     const cv::Mat mask = resizedMask(view.mask, sizes[k]);
     cv::Mat drawn(sizes[k], CV_8UC1, cv::Scalar(0));
-    if (has_skeleton) {
+    for (const Skeleton& skeleton : skeletons) {
       renderer.render(skeleton, view.camera.scaledTo(sizes[k].width, sizes[k].height), &silhouette);
-      drawn = silhouetteImage(silhouette);
+      drawn |= silhouetteImage(silhouette);
     }
     tile.setTo(cv::Scalar(kOverlayBoth), mask & drawn);
     tile.setTo(cv::Scalar(kOverlayMaskOnly), mask & ~drawn);

@@ -326,7 +326,7 @@ void FusionRos::fuse(Group&& group) {
   std::vector<geometry_msgs::TransformStamped> joints;
   visualization_msgs::MarkerArray markers;
   const bool want_markers = markers_publisher_.getNumSubscribers() > 0;
-  const core::Skeleton* first_fused = nullptr;
+  std::vector<core::Skeleton> published;  // every track's, for the debug image
   std::vector<core::FusionOutput> outputs;  // the estimates' outputs after the last check
   outputs.reserve(estimates.size());
   for (const core::PersonEstimate& estimate : estimates) {
@@ -359,7 +359,7 @@ void FusionRos::fuse(Group&& group) {
                                core::describeFarJoints(implausible, max_joint_distance_).c_str());
     }
     if (output.skeleton.validJointCount() == 0) continue;
-    if (!first_fused) first_fused = &output.skeleton;
+    published.push_back(output.skeleton);
     fused.skeletons.push_back(toMsg(output.skeleton, estimate.track_id));
     if (output.smoothed_valid) {
       SkeletonArray& array = smoothed[output.smoothed_stamp];
@@ -387,6 +387,12 @@ void FusionRos::fuse(Group&& group) {
     if (want_markers) {
       appendSkeletonMarkers(output.skeleton, header, "fused", estimate.track_id,
                             trackColour(estimate.track_id), 0.2, &markers);
+      if (output.skeleton.isValid(core::kHead)) {  // the track's id above its head
+        markers.markers.push_back(textMarker(
+            header, "fused_ids", estimate.track_id,
+            output.skeleton.positions[core::kHead] + Eigen::Vector3d(0.0, 0.0, 0.25),
+            "track " + std::to_string(estimate.track_id), trackColour(estimate.track_id), 0.2));
+      }
     }
   }
 
@@ -407,7 +413,7 @@ void FusionRos::fuse(Group&& group) {
     }
     if (!markers.markers.empty()) markers_publisher_.publish(markers);
   }
-  if (debug_publisher_.getNumSubscribers() > 0) publishDebugImage(inputs, header, first_fused);
+  if (debug_publisher_.getNumSubscribers() > 0) publishDebugImage(inputs, header, published);
 
   std::lock_guard<std::mutex> lock(mutex_);
   withheld_joints_ += withheld;
@@ -421,7 +427,8 @@ void FusionRos::fuse(Group&& group) {
 }
 
 void FusionRos::publishDebugImage(const std::vector<SensorFrame>& inputs,
-                                  const std_msgs::Header& header, const core::Skeleton* fused) {
+                                  const std_msgs::Header& header,
+                                  const std::vector<core::Skeleton>& fused) {
   std::vector<core::OverlayView> views(inputs.size());
   for (size_t k = 0; k < inputs.size(); ++k) {
     for (const core::SensorUser& user : inputs[k].users) {  // everybody's pixels
@@ -433,8 +440,7 @@ void FusionRos::publishDebugImage(const std::vector<SensorFrame>& inputs,
     views[k].camera = inputs[k].camera;
     views[k].name = sensor_names_[k];  // also for a sensor absent from this frame
   }
-  const cv::Mat overlay = core::debugOverlay(views, fused ? *fused : core::Skeleton(),
-                                             fused != nullptr, renderer_, debug_image_width_);
+  const cv::Mat overlay = core::debugOverlay(views, fused, renderer_, debug_image_width_);
   debug_publisher_.publish(rgbImageToMsg(overlay, header));
 }
 

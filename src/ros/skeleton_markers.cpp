@@ -60,4 +60,22 @@ void appendSkeletonMarkers(const core::Skeleton& skeleton, const std_msgs::Heade
   markers->markers.push_back(bones);
 }
 
+visualization_msgs::Marker textMarker(const std_msgs::Header& header, const std::string& ns, int id,
+                                      const Eigen::Vector3d& position, const std::string& text,
+                                      const std_msgs::ColorRGBA& colour, double lifetime) {
+  visualization_msgs::Marker marker;
+  marker.header = header;
+  marker.ns = ns;
+  marker.id = id;
+  marker.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  marker.action = visualization_msgs::Marker::ADD;
+  marker.pose.position = point(position);
+  marker.pose.orientation.w = 1.0;
+  marker.scale.z = 0.12;  // the letters' height, m
+  marker.color = colour;
+  marker.text = text;
+  marker.lifetime = ros::Duration(lifetime);
+  return marker;
+}
+
 }  // namespace skeleton_fusion

@@ -73,6 +73,24 @@ TEST(DebugOverlay, ColoursAreTheMaskTheSilhouetteAndTheirXor) {
   }
 }
 
+TEST(DebugOverlay, SeveralPeopleAreTheUnionOfTheirSilhouettes) {
+  // Two people, both tracked exactly: every pixel of everybody's mask is "both", none is
+  // missed, although each track alone covers only its person.
+  const PinholeCamera camera = ringOfCameras(1, 3.0, 160, 120).front();
+  const SilhouetteRenderer renderer;
+  const Skeleton first = walkingSkeleton(0.4), second = shifted(first, {0.0, 0.8, 0.0});
+  std::vector<OverlayView> views(1);
+  views[0].camera = camera;
+  views[0].mask = renderer.renderMask(first, camera);
+  const BinaryMask other = renderer.renderMask(second, camera);
+  for (size_t i = 0; i < other.pixels.size(); ++i) views[0].mask.pixels[i] |= other.pixels[i];
+  const cv::Mat both = debugOverlay(views, std::vector<Skeleton>{first, second}, renderer, 160);
+  EXPECT_EQ(countColour(both, 0, 160, kOverlayBoth), views[0].mask.area());
+  EXPECT_EQ(countColour(both, 0, 160, kOverlayMaskOnly), 0);
+  const cv::Mat one = debugOverlay(views, std::vector<Skeleton>{first}, renderer, 160);
+  EXPECT_GT(countColour(one, 0, 160, kOverlayMaskOnly), 200);  // the second person, untracked
+}
+
 TEST(DebugOverlay, WithoutSkeletonOnlyTheMaskAndAnAbsentSensorIsBlack) {
   const std::vector<PinholeCamera> cameras = ringOfCameras(2, 3.0, 160, 120);
   const SilhouetteRenderer renderer;

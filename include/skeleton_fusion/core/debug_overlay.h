@@ -39,5 +39,9 @@ struct OverlayView {
 // a tile_width below 1.
 cv::Mat debugOverlay(const std::vector<OverlayView>& views, const Skeleton& skeleton,
                      bool has_skeleton, const SilhouetteRenderer& renderer, int tile_width);
+// Several people: the masks (everybody's pixels) against the union of every skeleton's
+// silhouette, so that a person the fusion tracks never shows as pixels it misses.
+cv::Mat debugOverlay(const std::vector<OverlayView>& views, const std::vector<Skeleton>& skeletons,
+                     const SilhouetteRenderer& renderer, int tile_width);
 
 }  // namespace skeleton_fusion::core

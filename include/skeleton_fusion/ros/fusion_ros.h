@@ -110,8 +110,8 @@ class FusionRos {
   void checkFloods();  // stops listening to flooding sensors, and listens again after the pause
   void work();
   void fuse(Group&& group);  // the group's frames are moved out
-  void publishDebugImage(const std::vector<SensorFrame>& inputs,
-                         const std_msgs::Header& header, const core::Skeleton* fused);
+  void publishDebugImage(const std::vector<SensorFrame>& inputs, const std_msgs::Header& header,
+                         const std::vector<core::Skeleton>& fused);
   void diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& status);
 

@@ -21,4 +21,9 @@ void appendSkeletonMarkers(const core::Skeleton& skeleton, const std_msgs::Heade
                            const std::string& ns, int id, const std_msgs::ColorRGBA& colour,
                            double lifetime, visualization_msgs::MarkerArray* markers);
 
+// A text marker (rviz's TEXT_VIEW_FACING, 12 cm letters) reading `text` at `position`.
+visualization_msgs::Marker textMarker(const std_msgs::Header& header, const std::string& ns, int id,
+                                      const Eigen::Vector3d& position, const std::string& text,
+                                      const std_msgs::ColorRGBA& colour, double lifetime);
+
 }  // namespace skeleton_fusion
