@@ -32,6 +32,15 @@ std::vector<SensorFrame> framesOf(const std::vector<SensorInput>& inputs, int us
   return frames;
 }
 
+// A user with a skeleton and no mask.
+SensorUser userWithSkeleton(int user_id, const Skeleton& skeleton) {
+  SensorUser user;
+  user.user_id = user_id;
+  user.has_skeleton = true;
+  user.skeleton = skeleton;
+  return user;
+}
+
 // Two people 1.2 m apart, each sensor labelling them its own way.
 SyntheticPeople twoPeople() {
   SyntheticSceneParams params;
@@ -156,12 +165,9 @@ TEST(PersonFusion, AGhostOfOneSensorOrOneFrameStartsNoTrack) {
     // Sensor 0 sees a second "person" standing at the centre of the ring (1 m from the one
     // walking round it, in every sensor's view) the whole time: one sensor of three is not a
     // majority. In frame 10 sensors 1 and 2 see it too, for one frame only (start_frames 2).
-    SensorUser ghost;
-    ghost.user_id = 9;
-    ghost.has_skeleton = true;
     const Skeleton standing = walkingSkeleton(0.0);
     const Eigen::Vector3d torso = standing.positions[kTorso];
-    ghost.skeleton = shifted(standing, {-torso.x(), -torso.y(), 0.0});
+    const SensorUser ghost = userWithSkeleton(9, shifted(standing, {-torso.x(), -torso.y(), 0.0}));
     frames[0].users.push_back(ghost);
     if (f == 10) {
       frames[1].users.push_back(ghost);
@@ -182,13 +188,7 @@ TEST(PersonFusion, OneSensorSplittingAPersonInTwoStartsNoSecondTrack) {
     std::vector<SensorFrame> frames = framesOf(frame.inputs, 1);
     // Every sensor also gives a second user 0.3 m off the person (NiTE splitting a body): the
     // three agree, but they lie within the gate of the live track.
-    for (SensorFrame& sensor : frames) {
-      SensorUser split;
-      split.user_id = 5;
-      split.has_skeleton = true;
-      split.skeleton = shifted(frame.truth, {0.3, 0.0, 0.0});
-      sensor.users.push_back(split);
-    }
+    for (SensorFrame& sensor : frames) sensor.users.push_back(userWithSkeleton(5, shifted(frame.truth, {0.3, 0.0, 0.0})));
     fusion.process(frame.stamp, frames);
   }
   EXPECT_EQ(fusion.tracks().size(), 1u);
