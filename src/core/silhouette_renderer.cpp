@@ -35,6 +35,12 @@ int ceilToInt(double value) { return -floorToInt(-value); }
 bool lexicographicLess(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
 }
+// The same as a type, so that std::merge and std::sort inline it (a function pointer they call).
+struct LexicographicLess {
+  bool operator()(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    return lexicographicLess(a, b);
+  }
+};
 
 // Andrew's monotone chain over points already in lexicographic order.
 void convexHullOfSorted(const Eigen::Vector2d* points, int count, Polygon2d* hull) {
@@ -60,15 +66,17 @@ void sortConvexRing(const Eigen::Vector2d* ring, int count, Eigen::Vector2d* out
   }
   std::array<Eigen::Vector2d, kMaxPolygonPoints> forward, backward;
   int forward_count = 0, backward_count = 0;
-  for (int i = leftmost;; i = (i + 1) % count) {
+  // Index steps wrap by a comparison: an integer division per step cost more than the rest.
+  for (int i = leftmost;; i = i + 1 == count ? 0 : i + 1) {
     forward[forward_count++] = ring[i];
     if (i == rightmost) break;
   }
-  for (int i = (leftmost + count - 1) % count; i != rightmost; i = (i + count - 1) % count) {
+  for (int i = leftmost == 0 ? count - 1 : leftmost - 1; i != rightmost;
+       i = i == 0 ? count - 1 : i - 1) {
     backward[backward_count++] = ring[i];
   }
   std::merge(forward.begin(), forward.begin() + forward_count, backward.begin(),
-             backward.begin() + backward_count, out, lexicographicLess);
+             backward.begin() + backward_count, out, LexicographicLess());
 }
 
 // Lexicographic order for a nearly sorted array (ties of x within a chain): insertion sort.
@@ -187,6 +195,9 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
   std::array<Eigen::Vector3d, kMaxPolygonPoints> camera_points;
   std::array<Eigen::Vector2d, kMaxPolygonPoints> image_points;
   Polygon2d polygon;
+  // Rows that any shape covers: the union below need not look at the others.
+  int covered_first = height;
+  int covered_last = -1;
 
   for (const BodyShape& shape : shapes_) {
     // 1. The shape's outline points, in the optical frame (or directly in the image).
@@ -255,10 +266,10 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
         sortConvexRing(image_points.data(), n, ring_a.data());
         sortConvexRing(image_points.data() + n, n, ring_b.data());
         std::merge(ring_a.begin(), ring_a.begin() + n, ring_b.begin(), ring_b.begin() + n,
-                   image_points.begin(), lexicographicLess);
+                   image_points.begin(), LexicographicLess());
         finishSort(image_points.data(), point_count);
       } else {
-        std::sort(image_points.begin(), image_points.begin() + point_count, lexicographicLess);
+        std::sort(image_points.begin(), image_points.begin() + point_count, LexicographicLess());
       }
       convexHullOfSorted(image_points.data(), point_count, &polygon);
     }
@@ -274,13 +285,15 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
     const int first_row = std::max(0, ceilToInt(min_y));
     const int last_row = std::min(height - 1, floorToInt(max_y));
     if (first_row > last_row) continue;
+    covered_first = std::min(covered_first, first_row);
+    covered_last = std::max(covered_last, last_row);
     for (int y = first_row; y <= last_row; ++y) {
       out->row_min_x_[y] = std::numeric_limits<double>::infinity();
       out->row_max_x_[y] = -std::numeric_limits<double>::infinity();
     }
     for (int i = 0; i < polygon.size; ++i) {
       const Eigen::Vector2d& p = polygon.points[i];
-      const Eigen::Vector2d& q = polygon.points[(i + 1) % polygon.size];
+      const Eigen::Vector2d& q = polygon.points[i + 1 == polygon.size ? 0 : i + 1];
       const double edge_min_y = std::min(p.y(), q.y());
       const double edge_max_y = std::max(p.y(), q.y());
       const int edge_first = std::max(first_row, ceilToInt(edge_min_y));
@@ -313,13 +326,20 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
   // 3. Union of the shapes, row by row.
   out->spans_.clear();
   out->row_offsets_.resize(height + 1);
-  for (int y = 0; y < height; ++y) {
+  std::fill(out->row_offsets_.begin(), out->row_offsets_.begin() + std::min(covered_first, height), 0);
+  for (int y = covered_first; y <= covered_last; ++y) {
     out->row_offsets_[y] = static_cast<int>(out->spans_.size());
     PixelSpan* row = &out->raw_spans_[static_cast<size_t>(y) * shape_count];
     const int count = out->raw_counts_[y];
     if (count == 0) continue;
-    std::sort(row, row + count,
-              [](const PixelSpan& a, const PixelSpan& b) { return a.begin < b.begin; });
+    // A few spans per row: insertion sort by first column (the union does not depend on the
+    // order of spans that start together).
+    for (int i = 1; i < count; ++i) {
+      const PixelSpan value = row[i];
+      int j = i;
+      for (; j > 0 && value.begin < row[j - 1].begin; --j) row[j] = row[j - 1];
+      row[j] = value;
+    }
     PixelSpan current = row[0];
     for (int i = 1; i < count; ++i) {
       if (row[i].begin <= current.end) {
@@ -331,7 +351,9 @@ void SilhouetteRenderer::render(const Skeleton& skeleton, const PinholeCamera& c
     }
     out->spans_.push_back(current);
   }
-  out->row_offsets_[height] = static_cast<int>(out->spans_.size());
+  for (int y = std::max(covered_last + 1, 0); y <= height; ++y) {
+    out->row_offsets_[y] = static_cast<int>(out->spans_.size());
+  }
 }
 
 BinaryMask SilhouetteRenderer::renderMask(const Skeleton& skeleton,

@@ -33,10 +33,6 @@ Skeleton::Skeleton() {
   confidences.fill(0.0);
 }
 
-bool Skeleton::isValid(int joint) const {
-  return confidences[joint] > 0.0 && positions[joint].allFinite();
-}
-
 int Skeleton::validJointCount() const {
   int count = 0;
   for (int joint = 0; joint < kJointCount; ++joint) count += isValid(joint) ? 1 : 0;

@@ -41,8 +41,11 @@ struct Skeleton {
   std::array<double, kJointCount> confidences;          // 0 = not tracked .. 1
 
   Skeleton();
-  // A joint is usable when its confidence is above zero and its position is finite.
-  bool isValid(int joint) const;
+  // A joint is usable when its confidence is above zero and its position is finite. Inline:
+  // the renderer and the dynamic model ask it for every joint of every hypothesis.
+  bool isValid(int joint) const {
+    return confidences[joint] > 0.0 && positions[joint].allFinite();
+  }
   int validJointCount() const;
 };
 
