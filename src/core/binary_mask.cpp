@@ -109,14 +109,30 @@ void RowPrefixCounts::assign(const BinaryMask& mask) {
   }
   box_stride_ = box_x_end_ - box_x_begin_ + 1;
   prefix_.resize(static_cast<size_t>(box_y_end_ - box_y_begin_) * box_stride_);
+  // Eight pixels at a time: each byte made 0 or 1 (any set bit of it ORed down into bit 0),
+  // then one multiplication leaves in byte i the count of bytes 0..i (byte 0 is the first
+  // pixel on a little-endian machine).
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the running counts read words little-endian");
+  constexpr uint64_t kLowBits = 0x0101010101010101ULL;
   for (int y = box_y_begin_; y < box_y_end_; ++y) {
     const uint8_t* row = &mask.pixels[static_cast<size_t>(y) * width_];
-    int* out = &prefix_[static_cast<size_t>(y - box_y_begin_) * box_stride_];
+    int* out = &prefix_[static_cast<size_t>(y - box_y_begin_) * box_stride_] - box_x_begin_ + 1;
     int running = 0;
-    out[0] = 0;
-    for (int x = box_x_begin_; x < box_x_end_; ++x) {
+    out[box_x_begin_ - 1] = 0;
+    int x = box_x_begin_;
+    for (; x + 8 <= box_x_end_; x += 8) {
+      uint64_t word;
+      std::memcpy(&word, row + x, sizeof(word));
+      word |= word >> 4;
+      word |= word >> 2;
+      word |= word >> 1;
+      const uint64_t sums = (word & kLowBits) * kLowBits;
+      for (int i = 0; i < 8; ++i) out[x + i] = running + static_cast<int>((sums >> (8 * i)) & 0xff);
+      running += static_cast<int>(sums >> 56);
+    }
+    for (; x < box_x_end_; ++x) {
       running += row[x] != 0 ? 1 : 0;
-      out[x - box_x_begin_ + 1] = running;
+      out[x] = running;
     }
     total_ += running;
   }
