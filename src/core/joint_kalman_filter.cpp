@@ -69,13 +69,15 @@ double JointKalmanFilter::mahalanobisSquared(const Eigen::Vector3d& measurement,
 }
 
 bool JointKalmanFilter::update(const Eigen::Vector3d& measurement, double measurement_noise) {
-  if (mahalanobisSquared(measurement, measurement_noise) > params_.gate * params_.gate) return false;
   const Eigen::Matrix3d R = measurementCovariance(measurement_noise);
   const Eigen::Vector3d residual = measurement - state_.head<3>();
   const Eigen::Matrix3d S = covariance_.topLeftCorner<3, 3>() + R;
+  // One decomposition of S for the gate (as mahalanobisSquared computes it) and the gain.
+  const Eigen::LDLT<Eigen::Matrix3d> S_decomposition(S);
+  if (residual.dot(S_decomposition.solve(residual)) > params_.gate * params_.gate) return false;
   // K = P H^T S^-1, with H = [I3 0]: P H^T is the left 6x3 block of P.
   const Eigen::Matrix<double, 6, 3> gain =
-      S.ldlt().solve(covariance_.leftCols<3>().transpose()).transpose();
+      S_decomposition.solve(covariance_.leftCols<3>().transpose()).transpose();
   state_ += gain * residual;
   Matrix6d I_minus_KH = Matrix6d::Identity();
   I_minus_KH.leftCols<3>() -= gain;
