@@ -34,11 +34,20 @@ DynamicModel::DynamicModel(const JointSigmas& speed_sigmas, double scale, double
   }
 }
 
-double DynamicModel::sigma(int joint, double dt, double previous_noise, double next_noise) const {
-  const double motion = scale_ * speed_sigmas_[joint] * dt;
-  const double a = std::max(previous_noise, noise_floor_);
-  const double b = std::max(next_noise, noise_floor_);
+namespace {
+// sigma_j of the header; a local function so that cost() inlines it (it runs for every joint of
+// every transition of the trellis).
+inline double combinedSigma(double speed_sigma, double scale, double noise_floor, double dt,
+                            double previous_noise, double next_noise) {
+  const double motion = scale * speed_sigma * dt;
+  const double a = std::max(previous_noise, noise_floor);
+  const double b = std::max(next_noise, noise_floor);
   return std::sqrt(motion * motion + a * a + b * b);
+}
+}  // namespace
+
+double DynamicModel::sigma(int joint, double dt, double previous_noise, double next_noise) const {
+  return combinedSigma(speed_sigmas_[joint], scale_, noise_floor_, dt, previous_noise, next_noise);
 }
 
 double DynamicModel::cost(const Skeleton& previous, const Skeleton& next, double dt) const {
@@ -52,7 +61,8 @@ double DynamicModel::cost(const Skeleton& previous, const JointNoise& previous_n
   double total = 0.0;
   for (int joint = 0; joint < kJointCount; ++joint) {
     if (!previous.isValid(joint) || !next.isValid(joint)) continue;
-    const double s = sigma(joint, dt, previous_noise[joint], next_noise[joint]);
+    const double s = combinedSigma(speed_sigmas_[joint], scale_, noise_floor_, dt,
+                                   previous_noise[joint], next_noise[joint]);
     total += (next.positions[joint] - previous.positions[joint]).squaredNorm() / (s * s);
   }
   return total;
