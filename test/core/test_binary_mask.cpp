@@ -23,6 +23,34 @@ TEST(BinaryMask, PrefixCountsAgreeWithDirectCounting) {
   }
 }
 
+// The running counts are built eight pixels at a time from the box of the set pixels: a box
+// starting at an odd column, any non-zero byte counted as set (a mask of 255s, say).
+TEST(BinaryMask, PrefixCountsCountAnyNonZeroByteFromAnUnalignedBox) {
+  const unsigned seed = 11;
+  std::mt19937 random(seed);
+  const uint8_t values[] = {1, 2, 128, 255};
+  BinaryMask mask(41, 12);
+  for (int y = 2; y < 10; ++y) {
+    for (int x = 5; x < 31; ++x) {
+      if (random() % 2 == 0) mask.set(x, y, values[random() % 4]);
+    }
+  }
+  const RowPrefixCounts counts(mask);
+  int total = 0;
+  for (int y = 0; y < mask.height; ++y) {
+    for (int a = 0; a <= mask.width; ++a) {
+      int expected = 0;
+      for (int b = a; b <= mask.width; ++b) {
+        ASSERT_EQ(counts.countInRow(y, a, b), expected)
+            << "seed " << seed << " row " << y << " columns " << a << ".." << b;
+        if (b < mask.width) expected += mask.at(b, y) != 0 ? 1 : 0;
+      }
+      if (a == 0) total += expected;
+    }
+  }
+  EXPECT_EQ(counts.total(), total);
+}
+
 TEST(BinaryMask, DownsampleSetsBlocksAtLeastHalfFull) {
   BinaryMask mask(4, 2);
   // Left 2x2 block: 2 of 4 set (half: set); right block: 1 of 4 (not set).
