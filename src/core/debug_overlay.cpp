@@ -54,12 +54,6 @@ void drawLabel(cv::Mat* tile, const std::string& name, int tile_width) {
 
 }  // namespace
 
-cv::Mat debugOverlay(const std::vector<OverlayView>& views, const Skeleton& skeleton,
-                     bool has_skeleton, const SilhouetteRenderer& renderer, int tile_width) {
-  return debugOverlay(views, has_skeleton ? std::vector<Skeleton>{skeleton} : std::vector<Skeleton>(),
-                      renderer, tile_width);
-}
-
 cv::Mat debugOverlay(const std::vector<OverlayView>& views, const std::vector<Skeleton>& skeletons,
                      const SilhouetteRenderer& renderer, int tile_width) {
   if (tile_width < 1) {

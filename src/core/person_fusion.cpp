@@ -269,7 +269,7 @@ void PersonFusion::inputFor(int track_index, const SensorFrame& frame, int senso
   cv::bitwise_xor(pixelsOf(everyone), pixelsOf(user.mask), occluders);
 }
 
-void PersonFusion::everyonesPixels(const SensorFrame& frame, BinaryMask* everyone) {
+void everyonesPixels(const SensorFrame& frame, BinaryMask* everyone) {
   *everyone = BinaryMask();
   if (!frame.present) return;
   for (const SensorUser& user : frame.users) {

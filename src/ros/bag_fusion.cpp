@@ -251,8 +251,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
             const std::string unmasked = describeUnmaskedSkeletons(problems);
             if (!unmasked.empty()) {
               if (summary.unmasked_skeletons == 0) summary.first_unmasked_skeleton = where + unmasked;
-              summary.unmasked_skeletons += static_cast<long>(
-                  problems.unlabelled_users.size() + problems.users_without_pixels.size());
+              summary.unmasked_skeletons += problems.unmaskedSkeletons();
             }
             grouper.add(sensor, stamp.toSec(), std::move(input), message.getTime().toSec());
           } catch (const tf2::TransformException&) {

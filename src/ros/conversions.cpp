@@ -50,7 +50,7 @@ core::CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& i
   return intrinsics;
 }
 
-cv::Mat labelImage(const sensor_msgs::Image& image) {
+std::map<int, core::BinaryMask> masksFromLabelImage(const sensor_msgs::Image& image) {
   namespace enc = sensor_msgs::image_encodings;
   const std::string what = "user mask of frame '" + image.header.frame_id + "'";
   if (image.encoding != enc::MONO8 && image.encoding != enc::TYPE_8UC1) {
@@ -74,17 +74,19 @@ cv::Mat labelImage(const sensor_msgs::Image& image) {
                                 std::to_string(needed));
   }
   // A view of the message's rows (no copy).
-  return cv::Mat(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC1,
-                 const_cast<uint8_t*>(image.data.data()), image.step);
-}
-
-core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id) {
-  const cv::Mat labels = labelImage(image);
-  core::BinaryMask mask(static_cast<int>(image.width), static_cast<int>(image.height));
-  cv::Mat pixels(mask.height, mask.width, CV_8UC1, mask.pixels.data());
-  cv::compare(labels, cv::Scalar(user_id), pixels, cv::CMP_EQ);
-  cv::bitwise_and(pixels, cv::Scalar(1), pixels);  // 255 -> 1, as BinaryMask holds
-  return mask;
+  const cv::Mat labels(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC1,
+                       const_cast<uint8_t*>(image.data.data()), image.step);
+  std::map<int, core::BinaryMask> masks;
+  for (int y = 0; y < labels.rows; ++y) {
+    const uint8_t* row = labels.ptr<uint8_t>(y);
+    for (int x = 0; x < labels.cols; ++x) {
+      if (row[x] == 0) continue;
+      core::BinaryMask& mask = masks[row[x]];
+      if (mask.empty()) mask = core::BinaryMask(labels.cols, labels.rows);
+      mask.pixels[static_cast<size_t>(y) * labels.cols + x] = 1;
+    }
+  }
+  return masks;
 }
 
 sensor_msgs::Image rgbImageToMsg(const cv::Mat& rgb, const std_msgs::Header& header) {
@@ -185,26 +187,17 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
     frame.users.push_back(std::move(user));
   }
   if (mismatch.empty()) {
-    // Every user's pixels in one pass over the label image; a label without a skeleton is a
-    // user NiTE segments but does not track (yet), kept for its mask.
-    const cv::Mat labels = labelImage(user_mask);
-    const int width = labels.cols, height = labels.rows;
-    for (int y = 0; y < height; ++y) {
-      const uint8_t* row = labels.ptr<uint8_t>(y);
-      for (int x = 0; x < width; ++x) {
-        const uint8_t label = row[x];
-        if (label == 0) continue;
-        int& index = user_of_label[label];
-        if (index < 0) {
-          index = static_cast<int>(frame.users.size());
-          core::SensorUser user;
-          user.user_id = label;
-          frame.users.push_back(std::move(user));
-        }
-        core::BinaryMask& mask = frame.users[index].mask;
-        if (mask.empty()) mask = core::BinaryMask(width, height);
-        mask.pixels[static_cast<size_t>(y) * width + x] = 1;
+    // A label without a skeleton is a user NiTE segments but does not track (yet), kept for
+    // its mask.
+    for (auto& [label, mask] : masksFromLabelImage(user_mask)) {
+      int& index = user_of_label[label];
+      if (index < 0) {
+        index = static_cast<int>(frame.users.size());
+        core::SensorUser user;
+        user.user_id = label;
+        frame.users.push_back(std::move(user));
       }
+      frame.users[index].mask = std::move(mask);
     }
   }
   if (mismatch.empty()) {

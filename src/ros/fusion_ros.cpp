@@ -240,8 +240,7 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
       counters.last_problem = problems.refused_mask;
     }
     if (!unmasked.empty()) {
-      counters.unmasked_skeletons += static_cast<long>(problems.unlabelled_users.size() +
-                                                       problems.users_without_pixels.size());
+      counters.unmasked_skeletons += problems.unmaskedSkeletons();
       counters.last_problem = unmasked;
     }
     for (const SensorCounters& other : counters_) newest = std::max(newest, other.last_stamp);
@@ -431,12 +430,7 @@ void FusionRos::publishDebugImage(const std::vector<SensorFrame>& inputs,
                                   const std::vector<core::Skeleton>& fused) {
   std::vector<core::OverlayView> views(inputs.size());
   for (size_t k = 0; k < inputs.size(); ++k) {
-    for (const core::SensorUser& user : inputs[k].users) {  // everybody's pixels
-      if (user.mask.empty()) continue;
-      if (views[k].mask.empty()) views[k].mask = core::BinaryMask(user.mask.width, user.mask.height);
-      if (user.mask.width != views[k].mask.width || user.mask.height != views[k].mask.height) continue;
-      for (size_t i = 0; i < user.mask.pixels.size(); ++i) views[k].mask.pixels[i] |= user.mask.pixels[i];
-    }
+    core::everyonesPixels(inputs[k], &views[k].mask);
     views[k].camera = inputs[k].camera;
     views[k].name = sensor_names_[k];  // also for a sensor absent from this frame
   }

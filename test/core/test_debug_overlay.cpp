@@ -45,7 +45,7 @@ TEST(DebugOverlay, ColoursAreTheMaskTheSilhouetteAndTheirXor) {
     views[k].mask = renderer.renderMask(truth, cameras[k]);
     views[k].camera = cameras[k];
   }
-  const cv::Mat image = debugOverlay(views, estimate, true, renderer, 160);
+  const cv::Mat image = debugOverlay(views, std::vector<Skeleton>{estimate}, renderer, 160);
   ASSERT_EQ(image.type(), CV_8UC3);
   ASSERT_EQ(image.cols, 160 + 1 + 160);
   ASSERT_EQ(image.rows, 120);
@@ -97,7 +97,7 @@ TEST(DebugOverlay, WithoutSkeletonOnlyTheMaskAndAnAbsentSensorIsBlack) {
   std::vector<OverlayView> views(2);
   views[0].mask = renderer.renderMask(walkingSkeleton(0.0), cameras[0]);
   views[0].camera = cameras[0];  // views[1]: no mask
-  const cv::Mat image = debugOverlay(views, Skeleton(), false, renderer, 160);
+  const cv::Mat image = debugOverlay(views, std::vector<Skeleton>(), renderer, 160);
   ASSERT_EQ(image.cols, 321);
   EXPECT_EQ(countColour(image, 0, 160, kOverlayMaskOnly), views[0].mask.area());
   EXPECT_EQ(countColour(image, 0, 160, kOverlayBoth), 0);
@@ -113,7 +113,7 @@ TEST(DebugOverlay, MasksOfAnySizeAreResizedToTheTileWidth) {
   // 80x60 to 160x120 (2): x 10..30, y 5..25 becomes x 20..60, y 10..50.
   views[1].mask = rectangleMask(80, 60, 10, 5, 30, 25);
   views[1].camera = cameraOf(80, 60);
-  const cv::Mat image = debugOverlay(views, Skeleton(), false, renderer, 160);
+  const cv::Mat image = debugOverlay(views, std::vector<Skeleton>(), renderer, 160);
   ASSERT_EQ(image.cols, 321);
   ASSERT_EQ(image.rows, 120);
   EXPECT_EQ(countColour(image, 0, 160, kOverlayMaskOnly), 80 * 80);
@@ -137,10 +137,10 @@ TEST(DebugOverlay, EachTileCarriesItsSensorsNameAtItsTopLeft) {
     views[k].camera = cameras[k];
   }
   // views[2]: a sensor without mask, black.
-  const cv::Mat plain = debugOverlay(views, truth, true, renderer, 160);
+  const cv::Mat plain = debugOverlay(views, std::vector<Skeleton>{truth}, renderer, 160);
   views[0].name = "xtion1";
   views[2].name = "xtion3";  // views[1] stays unnamed
-  const cv::Mat labelled = debugOverlay(views, truth, true, renderer, 160);
+  const cv::Mat labelled = debugOverlay(views, std::vector<Skeleton>{truth}, renderer, 160);
   ASSERT_EQ(labelled.size(), plain.size());
   ASSERT_EQ(labelled.cols, 3 * 160 + 2);
 
@@ -178,7 +178,7 @@ TEST(DebugOverlay, TheLabelHasABlackOutlineOverAColouredTile) {
   views[0].mask = rectangleMask(160, 120, 0, 0, 160, 120);  // all red without a skeleton
   views[0].camera = cameraOf(160, 120);
   views[0].name = "xtion1";
-  const cv::Mat image = debugOverlay(views, Skeleton(), false, renderer, 160);
+  const cv::Mat image = debugOverlay(views, std::vector<Skeleton>(), renderer, 160);
   const long white = countColour(image, 0, 160, kOverlayLabel);
   const long black = countColour(image, 0, 160, cv::Vec3b(0, 0, 0));
   EXPECT_GT(white, 30);
@@ -192,7 +192,7 @@ TEST(DebugOverlay, TheLabelHasABlackOutlineOverAColouredTile) {
 TEST(DebugOverlay, ATileWidthBelowOneIsRefused) {
   const SilhouetteRenderer renderer;
   try {
-    debugOverlay({}, Skeleton(), false, renderer, 0);
+    debugOverlay({}, std::vector<Skeleton>(), renderer, 0);
     FAIL() << "tile_width 0 was accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("tile_width 0"), std::string::npos) << error.what();

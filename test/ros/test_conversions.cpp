@@ -62,10 +62,10 @@ sensor_msgs::Image labelImage() {
   return image;
 }
 
-// The message of the std::invalid_argument that maskFromLabelImage throws ("" if none).
+// The message of the std::invalid_argument that masksFromLabelImage throws ("" if none).
 std::string refusal(const sensor_msgs::Image& image) {
   try {
-    sf::maskFromLabelImage(image, 2);
+    sf::masksFromLabelImage(image);
   } catch (const std::invalid_argument& error) {
     return error.what();
   }
@@ -74,20 +74,20 @@ std::string refusal(const sensor_msgs::Image& image) {
 
 }  // namespace
 
-TEST(Conversions, LabelImageBecomesOneUsersMask) {
-  const sf::core::BinaryMask mask = sf::maskFromLabelImage(labelImage(), 2);
+TEST(Conversions, LabelImageBecomesEachUsersMask) {
+  const sf::core::BinaryMask mask = sf::masksFromLabelImage(labelImage()).at(2);
   ASSERT_EQ(mask.width, 3);
   ASSERT_EQ(mask.height, 2);
   EXPECT_EQ(mask.area(), 3);  // the padding's 2 is not a pixel
   EXPECT_EQ(mask.pixels, (std::vector<uint8_t>{0, 1, 1, 0, 1, 0}));
-  EXPECT_EQ(sf::maskFromLabelImage(labelImage(), 1).pixels,
+  EXPECT_EQ(sf::masksFromLabelImage(labelImage()).at(1).pixels,
             (std::vector<uint8_t>{0, 0, 0, 1, 0, 0}));
   sensor_msgs::Image typed = labelImage();
   typed.encoding = "8UC1";
-  EXPECT_EQ(sf::maskFromLabelImage(typed, 2).area(), 3);
+  EXPECT_EQ(sf::masksFromLabelImage(typed).at(2).area(), 3);
   sensor_msgs::Image longer = labelImage();
   longer.data.push_back(2);  // more bytes than step x height: the rows are read, the rest ignored
-  EXPECT_EQ(sf::maskFromLabelImage(longer, 2).area(), 3);
+  EXPECT_EQ(sf::masksFromLabelImage(longer).at(2).area(), 3);
 }
 
 TEST(Conversions, LabelImageRefusalsNameTheFrameAndTheValue) {

@@ -32,15 +32,12 @@ struct OverlayView {
 // One tile per view, `tile_width` wide and as high as the mask's aspect makes it (the mask
 // resized with cv::resize: a tile pixel is set when at least half of the mask's pixels under
 // it are, by area averaging; enlarged by nearest neighbour), separated by one grey column; the
-// silhouette is rendered at the tile's size. A view without mask is a black tile `tile_width`
-// wide, the image's height (labelled too). `has_skeleton` false draws the masks alone. The
-// label is cv::FONT_HERSHEY_PLAIN at scale tile_width / 160, clipped to its tile. Returns a
-// CV_8UC3 image in RGB order (rgb8), at least 1 pixel high. Throws std::invalid_argument for
-// a tile_width below 1.
-cv::Mat debugOverlay(const std::vector<OverlayView>& views, const Skeleton& skeleton,
-                     bool has_skeleton, const SilhouetteRenderer& renderer, int tile_width);
-// Several people: the masks (everybody's pixels) against the union of every skeleton's
-// silhouette, so that a person the fusion tracks never shows as pixels it misses.
+// silhouette is the union of every skeleton's (several people: the masks hold everybody's
+// pixels, so a person the fusion tracks never shows as pixels it misses), rendered at the
+// tile's size. A view without mask is a black tile `tile_width` wide, the image's height
+// (labelled too). No skeleton draws the masks alone. The label is cv::FONT_HERSHEY_PLAIN at
+// scale tile_width / 160, clipped to its tile. Returns a CV_8UC3 image in RGB order (rgb8), at
+// least 1 pixel high. Throws std::invalid_argument for a tile_width below 1.
 cv::Mat debugOverlay(const std::vector<OverlayView>& views, const std::vector<Skeleton>& skeletons,
                      const SilhouetteRenderer& renderer, int tile_width);
 

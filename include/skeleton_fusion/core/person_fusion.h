@@ -84,8 +84,6 @@ class PersonFusion {
   void inputFor(int track, const SensorFrame& frame, int sensor,
                 const std::vector<Claim>& claims, SensorInput* input);
   void endTrack(size_t index);
-  // The union of every user's mask of the frame (empty when none has one).
-  static void everyonesPixels(const SensorFrame& frame, BinaryMask* everyone);
 
   FusionParams params_;
   std::vector<Track> tracks_;
@@ -104,6 +102,10 @@ class PersonFusion {
   BinaryMask own_silhouette_, other_silhouette_;
   std::vector<SensorInput> inputs_;
 };
+
+// The union of the masks of every user of a sensor's frame, at the first mask's size (masks of
+// another size are left out); empty when none has one or the sensor is absent.
+void everyonesPixels(const SensorFrame& frame, BinaryMask* everyone);
 
 // The captures of one grouped instant spread over `sensor_count` slots by sensor index
 // (Group: core::FrameGrouper<SensorFrame>::Group); absent sensors stay absent. The frames are

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,13 +31,11 @@ skeleton_fusion::Skeleton toMsg(const core::Skeleton& skeleton, uint16_t user_id
 // they are unusable (zeros, a principal point outside the image).
 core::CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info);
 
-// The pixels of one user in a mono8 (or 8UC1) label image, read through a cv::Mat view of the
-// message's rows. Throws std::invalid_argument naming the frame and the value when the image
-// is not such a label image: its encoding, no pixels, a step shorter than a row, or fewer bytes
-// than step x height.
-core::BinaryMask maskFromLabelImage(const sensor_msgs::Image& image, uint8_t user_id);
-// A view of a mono8 label image's pixels (no copy); throws std::invalid_argument as above.
-cv::Mat labelImage(const sensor_msgs::Image& image);
+// Every user's pixels in a mono8 (or 8UC1) label image, by label (1..255; a label without a
+// pixel is absent), in one pass over a cv::Mat view of the message's rows. Throws
+// std::invalid_argument naming the frame and the value when the image is not such a label
+// image: its encoding, no pixels, a step shorter than a row, or fewer bytes than step x height.
+std::map<int, core::BinaryMask> masksFromLabelImage(const sensor_msgs::Image& image);
 
 // An 8-bit RGB image (CV_8UC3 in RGB order, e.g. core::debugOverlay's) as an rgb8 message with
 // tightly packed rows. Throws std::invalid_argument naming the type of any other image.
@@ -51,6 +50,10 @@ struct CaptureProblems {
   std::vector<int> unlabelled_users;       // skeletons' user_ids no mask label can carry (0, > 255)
   std::vector<int> repeated_users;         // user_ids of skeletons dropped as repeats
   std::vector<int> users_without_pixels;   // skeletons' user_ids without a pixel in the mask
+  // Skeletons fused without a mask: unlabelled or without pixels.
+  long unmaskedSkeletons() const {
+    return static_cast<long>(unlabelled_users.size() + users_without_pixels.size());
+  }
 };
 
 // One sensor's capture (its three messages of one stamp) as the fusion core takes it: every
