@@ -329,6 +329,7 @@ if(CATKIN_ENABLE_TESTING)
   configure_file(test/ros/fusion_playback.test.in ${CMAKE_CURRENT_BINARY_DIR}/fusion_playback.test @ONLY)
   add_rostest(${CMAKE_CURRENT_BINARY_DIR}/fusion_playback.test DEPENDENCIES test_fusion_graph playback_bag)
   add_rostest(test/ros/fusion_one_sensor.test DEPENDENCIES test_fusion_graph)
+  add_rostest(test/ros/fusion_mixed_rig.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_two_people.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_ten_sensors.test DEPENDENCIES test_fusion_graph)
   add_rostest_gtest(test_evaluation_sources test/ros/evaluation_sources.test

@@ -11,6 +11,8 @@
 #               160x120 as the paper renders)
 #   range       [min, max] m of valid depth (Xtion: 0.8 to 3.5)
 #   rate        Hz (Xtion: 30)
+#   masks       true (default): it publishes user_mask and camera_info; false: skeletons
+#               only, as a Kinect under its own tracker (simulate_rig --no-masks does the same)
 world_frame: world
 sensors:
   - name: xtion1

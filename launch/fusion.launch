@@ -6,6 +6,8 @@
        rosrun rqt_reconfigure rqt_reconfigure, or rosrun dynamic_reconfigure dynparam set /fusion mu 0.12 -->
   <arg name="sensors" default="[xtion1, xtion2, xtion3]"
        doc="sensor namespaces (YAML list), 1 to 16; each publishes skeletons, user_mask, camera_info"/>
+  <arg name="sensors_without_masks" default="[]"
+       doc="those of sensors that publish skeletons only (a Kinect under its own tracker, openni_tracker): fused without the observation term and never waited on for a mask; any other sensor is fused so too until its first user_mask"/>
   <arg name="params" default="$(find skeleton_fusion)/config/fusion.yaml"
        doc="fusion parameters (method, window, lag, mu, sigma, gate, ...)"/>
   <arg name="frame_prefix" default="" doc="prefix of every TF frame of this rig, e.g. rigA/ (world_frame and tf_prefix follow it); empty: none"/>
@@ -45,6 +47,7 @@
         args="load skeleton_fusion/FusionNodelet $(arg manager_name) $(arg no_bond)">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam param="sensors" subst_value="true">$(arg sensors)</rosparam>
+    <rosparam param="sensors_without_masks" subst_value="true">$(arg sensors_without_masks)</rosparam>
     <param name="world_frame" value="$(arg frame_prefix)$(arg world_frame)"/>
     <param name="tf_prefix" value="$(arg frame_prefix)$(arg tf_prefix)"/>
     <param name="sync_window" value="$(arg sync_window)"/>

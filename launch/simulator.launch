@@ -14,6 +14,8 @@
   <arg name="seed" default="1" doc="random seed of the sensors' errors"/>
   <arg name="rate" default="0" doc="rate of every sensor in Hz; 0 keeps the rig file's (30), 20 is the paper's"/>
   <arg name="depth" default="false" doc="also publish each sensor's depth/image_raw (16UC1, mm) and depth/camera_info"/>
+  <arg name="sensors_without_masks" default="[]"
+       doc="sensors that publish skeletons only (no user_mask, no camera_info), as a Kinect under its own tracker: a YAML list of names, or [all]"/>
   <arg name="loop" default="true" doc="start the motion again when it ends"/>
   <arg name="bvh_map" default="" doc="YAML joint map of a BVH motion; empty: the built-in CMU maps"/>
   <arg name="bvh_scale" default="0.056444" doc="metres per BVH unit (CMU's: 0.056444)"/>
@@ -39,6 +41,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="depth" value="$(arg depth)"/>
+    <rosparam param="sensors_without_masks" subst_value="true">$(arg sensors_without_masks)</rosparam>
     <param name="loop" value="$(arg loop)"/>
     <param name="frame_prefix" value="$(arg frame_prefix)"/>
     <param name="bvh_map" value="$(arg bvh_map)"/>

@@ -62,7 +62,7 @@ void InputCleaner::clean(const std::vector<SensorInput>& inputs,
         confidence = std::isnan(confidence) ? 0.0 : std::min(1.0, std::max(0.0, confidence));
       }
     }
-    if (camera_error.empty() && skeleton.isValid(kTorso)) {
+    if (skeleton.isValid(kTorso)) {  // the pose holds without intrinsics (no mask)
       const double torso_depth = input.camera.toCamera(skeleton.positions[kTorso]).z();
       if (torso_depth <= 0.0) {
         warnings->push_back(name + "skeleton's torso is behind its own camera (depth " +

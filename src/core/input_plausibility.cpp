@@ -52,7 +52,8 @@ std::vector<FarJoint> withholdImplausibleJoints(Skeleton* fused,
 std::vector<Eigen::Vector3d> observingSensorPositions(const std::vector<SensorFrame>& frames) {
   std::vector<Eigen::Vector3d> observing, present;
   for (const SensorFrame& frame : frames) {
-    if (!frame.present || !frame.camera.intrinsics().validationError().empty()) continue;
+    // The pose is the sensor's whatever its intrinsics (none for a sensor without masks).
+    if (!frame.present) continue;
     present.push_back(frame.camera.position());
     for (const SensorUser& user : frame.users) {
       if (!user.has_skeleton) continue;

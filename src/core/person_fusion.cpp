@@ -1,6 +1,7 @@
 #include "skeleton_fusion/core/person_fusion.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
@@ -19,6 +20,10 @@ constexpr double kMergedShare = 0.5;
 constexpr int kLeastEvidencePixels = 30;
 // An ambiguous skeleton's joints count as NiTE's inferred ones (below kTrackedConfidence).
 constexpr double kMergedConfidence = 0.5;
+
+// tan of half the horizontal and vertical field of view of the Xtion (58 x 45 degrees), the
+// narrowest of the depth sensors in use (Kinect v2 70 x 60, Azure Kinect NFOV 75 x 65).
+constexpr double kNarrowestHalfFovTan[2] = {0.5543, 0.4142};
 
 // OpenCV's view of a mask's pixels (no copy).
 cv::Mat pixelsOf(const BinaryMask& mask) {
@@ -209,8 +214,17 @@ int PersonFusion::sensorsRequired(const std::vector<SensorFrame>& frames,
     if (!frame.present) continue;
     const Eigen::Vector3d in_camera = frame.camera.toCamera(place);
     if (in_camera.z() < kNearestTracked || in_camera.z() > kFarthestTracked) continue;
-    const Eigen::Vector2d pixel = frame.camera.projectCameraPoint(in_camera);
     const CameraIntrinsics& intrinsics = frame.camera.intrinsics();
+    if (intrinsics.width <= 0) {
+      // A sensor without masks (and camera_info): within the narrowest field of view of the
+      // depth sensors in use (the Xtion's), it surely sees the place.
+      if (std::abs(in_camera.x()) <= kNarrowestHalfFovTan[0] * in_camera.z() &&
+          std::abs(in_camera.y()) <= kNarrowestHalfFovTan[1] * in_camera.z()) {
+        ++seeing;
+      }
+      continue;
+    }
+    const Eigen::Vector2d pixel = frame.camera.projectCameraPoint(in_camera);
     if (pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() < intrinsics.width && pixel.y() < intrinsics.height) {
       ++seeing;
     }

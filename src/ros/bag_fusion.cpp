@@ -28,12 +28,13 @@ namespace skeleton_fusion {
 
 namespace {
 
-// The three messages of one capture, as they arrive.
+// The three messages of one capture (or the skeletons alone, of a sensor without masks), as
+// they arrive.
 struct PendingCapture {
   SkeletonArray::ConstPtr skeletons;
   sensor_msgs::Image::ConstPtr mask;
   sensor_msgs::CameraInfo::ConstPtr info;
-  bool complete() const { return skeletons && mask && info; }
+  bool complete(bool with_mask) const { return skeletons && (!with_mask || (mask && info)); }
   int parts() const { return (skeletons ? 1 : 0) + (mask ? 1 : 0) + (info ? 1 : 0); }
 };
 
@@ -109,6 +110,17 @@ std::vector<std::string> sensorsOfBag(rosbag::View& view) {
   return sensors;
 }
 
+// Whether the bag has a user_mask topic for the sensor: if not, it is fused from its skeletons
+// alone, as the nodelet does with a sensor that never sent a mask.
+bool bagHasMasks(rosbag::View& view, const std::string& sensor) {
+  for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
+    if (connection->topic == sensor + "/user_mask" || connection->topic == "/" + sensor + "/user_mask") {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 BagFusionSummary fuseBag(const BagFusionOptions& options,
@@ -137,6 +149,20 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
   summary.sensors = options.sensors.empty() ? bag_sensors : options.sensors;
   summary.bag_seconds = (all.getEndTime() - all.getBeginTime()).toSec();
   const int sensor_count = static_cast<int>(summary.sensors.size());
+  const std::vector<std::string>& masks_ignored = options.sensors_without_masks;
+  for (const std::string& name : masks_ignored) {
+    if (name != "all" && std::find(summary.sensors.begin(), summary.sensors.end(), name) == summary.sensors.end()) {
+      throw std::invalid_argument("the masks of sensor " + name + " cannot be ignored: it is not fused (" +
+                                  options.input + ")");
+    }
+  }
+  std::vector<bool> with_mask(sensor_count);
+  for (int k = 0; k < sensor_count; ++k) {
+    const bool ignored = std::find(masks_ignored.begin(), masks_ignored.end(), "all") != masks_ignored.end() ||
+                         std::find(masks_ignored.begin(), masks_ignored.end(), summary.sensors[k]) != masks_ignored.end();
+    with_mask[k] = !ignored && bagHasMasks(all, summary.sensors[k]);
+    if (!with_mask[k]) summary.sensors_without_masks.push_back(summary.sensors[k]);
+  }
 
   // Which sensor and which of its three messages each topic carries.
   std::map<std::string, std::pair<int, int>> sensor_topics;  // topic -> (sensor, part 0..2)
@@ -144,6 +170,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
     const std::string& name = summary.sensors[k];
     for (const std::string prefix : {"", "/"}) {
       sensor_topics[prefix + name + "/skeletons"] = {k, 0};
+      if (!with_mask[k]) continue;  // its camera_info, if any, is not used either
       sensor_topics[prefix + name + "/user_mask"] = {k, 1};
       sensor_topics[prefix + name + "/camera_info"] = {k, 2};
     }
@@ -227,14 +254,14 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
           capture = &pending[sensor][stamp];
           capture->info = info;
         }
-        if (capture->complete()) {
+        if (capture->complete(with_mask[sensor])) {
           ++summary.captures;
           try {
             const geometry_msgs::TransformStamped to_world = transforms.lookupTransform(
                 options.world_frame, capture->skeletons->header.frame_id, stamp);
             CaptureProblems problems;
             core::SensorFrame input = sensorFrameFromMessages(
-                *capture->skeletons, *capture->mask, *capture->info, fromMsg(to_world.transform),
+                *capture->skeletons, capture->mask.get(), capture->info.get(), fromMsg(to_world.transform),
                 options.max_joint_distance, &problems);
             input.name = summary.sensors[sensor];
             const std::string where = input.name + " at " + std::to_string(stamp.toSec()) + " s: ";

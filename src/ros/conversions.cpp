@@ -149,23 +149,35 @@ std::string describeUnmaskedSkeletons(const CaptureProblems& problems) {
 }
 
 core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
-                                          const sensor_msgs::Image& user_mask,
-                                          const sensor_msgs::CameraInfo& camera_info,
+                                          const sensor_msgs::Image* user_mask,
+                                          const sensor_msgs::CameraInfo* camera_info,
                                           const Eigen::Isometry3d& sensor_to_world,
                                           double max_joint_distance, CaptureProblems* problems) {
+  if (user_mask && !camera_info) {
+    throw std::invalid_argument("a user mask of frame '" + user_mask->header.frame_id +
+                                "' came without its camera_info");
+  }
   CaptureProblems found;
   core::SensorFrame frame;
   frame.present = true;
-  const core::CameraIntrinsics native = intrinsicsFromCameraInfo(camera_info);
-  const std::string mismatch = maskCameraMismatch(static_cast<int>(user_mask.width),
-                                                  static_cast<int>(user_mask.height),
-                                                  native.width, native.height);
-  if (!mismatch.empty()) {
-    found.refused_mask = "user mask of frame '" + user_mask.header.frame_id + "' is " + mismatch;
+  std::string mismatch = "no mask";
+  if (camera_info) {
+    const core::CameraIntrinsics native = intrinsicsFromCameraInfo(*camera_info);
+    if (user_mask) {
+      mismatch = maskCameraMismatch(static_cast<int>(user_mask->width),
+                                    static_cast<int>(user_mask->height), native.width,
+                                    native.height);
+      if (!mismatch.empty()) {
+        found.refused_mask = "user mask of frame '" + user_mask->header.frame_id + "' is " + mismatch;
+      }
+    }
+    frame.camera = core::PinholeCamera(
+        mismatch.empty() ? native.scaledTo(user_mask->width, user_mask->height) : native,
+        sensor_to_world.inverse());
+  } else {
+    // A sensor without masks: its pose only (intrinsics of zeros: no image to score).
+    frame.camera = core::PinholeCamera(core::CameraIntrinsics(), sensor_to_world.inverse());
   }
-  frame.camera = core::PinholeCamera(
-      mismatch.empty() ? native.scaledTo(user_mask.width, user_mask.height) : native,
-      sensor_to_world.inverse());
   std::array<int, 256> user_of_label;  // index into frame.users of each mask label, or -1
   user_of_label.fill(-1);
   for (const Skeleton& person : skeletons.skeletons) {
@@ -177,7 +189,8 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
     user.has_skeleton = true;
     user.skeleton = core::transformed(in_sensor_frame, sensor_to_world);
     if (person.user_id == 0 || person.user_id > 255) {
-      found.unlabelled_users.push_back(person.user_id);
+      // Without a mask, any id will do: there is no label to carry it.
+      if (user_mask) found.unlabelled_users.push_back(person.user_id);
     } else if (user_of_label[person.user_id] >= 0) {
       found.repeated_users.push_back(person.user_id);
       continue;  // the first skeleton of a label is the user's
@@ -189,7 +202,7 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
   if (mismatch.empty()) {
     // A label without a skeleton is a user NiTE segments but does not track (yet), kept for
     // its mask.
-    for (auto& [label, mask] : masksFromLabelImage(user_mask)) {
+    for (auto& [label, mask] : masksFromLabelImage(*user_mask)) {
       int& index = user_of_label[label];
       if (index < 0) {
         index = static_cast<int>(frame.users.size());
@@ -199,8 +212,6 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
       }
       frame.users[index].mask = std::move(mask);
     }
-  }
-  if (mismatch.empty()) {
     for (const core::SensorUser& user : frame.users) {
       if (user.has_skeleton && user.user_id > 0 && user.user_id <= 255 && user.mask.empty()) {
         found.users_without_pixels.push_back(user.user_id);

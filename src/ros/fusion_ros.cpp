@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 
+#include <algorithm>
 #include <boost/bind/bind.hpp>
 #include <chrono>
 #include <cmath>
@@ -59,6 +60,13 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
       }
     }
   }
+  const std::vector<std::string> without_masks = stringListParam(pnh_, "sensors_without_masks", {});
+  for (const std::string& name : without_masks) {
+    if (std::find(sensor_names_.begin(), sensor_names_.end(), name) == sensor_names_.end()) {
+      throw std::invalid_argument("~sensors_without_masks names " + name +
+                                  ", which is not one of ~sensors");
+    }
+  }
   world_frame_ = frameParam(pnh_, "world_frame", "world");
   tf_prefix_ = withoutLeadingSlash(stringParam(pnh_, "tf_prefix", "fused/"));
   pnh_.param("publish_sensor_markers", publish_sensor_markers_, true);
@@ -93,7 +101,11 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   debug_publisher_ = nh_.advertise<sensor_msgs::Image>("fusion/debug_image", 2);
 
   counters_.resize(sensor_names_.size());
-  for (SensorCounters& counters : counters_) counters.reported_at = ros::WallTime::now();
+  for (size_t k = 0; k < sensor_names_.size(); ++k) {
+    counters_[k].reported_at = ros::WallTime::now();
+    counters_[k].masks_expected = std::find(without_masks.begin(), without_masks.end(),
+                                            sensor_names_[k]) == without_masks.end();
+  }
   subscriptions_.resize(sensor_names_.size());
   diagnostics_.setHardwareID(name_);
   diagnostics_.add("fusion", boost::bind(&FusionRos::diagnoseFusion, this, boost::placeholders::_1));
@@ -101,17 +113,26 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
     SensorSubscription& sub = subscriptions_[k];
     sub.name = sensor_names_[k];
     sub.skeletons = std::make_unique<message_filters::Subscriber<SkeletonArray>>(nh_, sub.name + "/skeletons", 5);
-    sub.mask = std::make_unique<message_filters::Subscriber<sensor_msgs::Image>>(nh_, sub.name + "/user_mask", 5);
-    sub.info = std::make_unique<message_filters::Subscriber<sensor_msgs::CameraInfo>>(nh_, sub.name + "/camera_info", 5);
     // Every message is counted on arrival, so that the unpaired ones show in diagnostics.
     const int sensor = static_cast<int>(k);
-    sub.skeletons->registerCallback([this, sensor](const SkeletonArray::ConstPtr&) { onMessage(sensor); });
-    sub.mask->registerCallback([this, sensor](const sensor_msgs::Image::ConstPtr&) { onMessage(sensor); });
-    sub.info->registerCallback([this, sensor](const sensor_msgs::CameraInfo::ConstPtr&) { onMessage(sensor); });
-    sub.synchronizer = std::make_unique<Synchronizer>(*sub.skeletons, *sub.mask, *sub.info, 10);
-    sub.synchronizer->registerCallback(
-        boost::bind(&FusionRos::onCapture, this, sensor, boost::placeholders::_1,
-                    boost::placeholders::_2, boost::placeholders::_3));
+    sub.skeletons->registerCallback([this, sensor](const SkeletonArray::ConstPtr& skeletons) {
+      onMessage(sensor);
+      onSkeletons(sensor, skeletons);
+    });
+    if (counters_[k].masks_expected) {
+      sub.mask = std::make_unique<message_filters::Subscriber<sensor_msgs::Image>>(nh_, sub.name + "/user_mask", 5);
+      sub.info = std::make_unique<message_filters::Subscriber<sensor_msgs::CameraInfo>>(nh_, sub.name + "/camera_info", 5);
+      sub.mask->registerCallback([this, sensor](const sensor_msgs::Image::ConstPtr&) {
+        onMessage(sensor);
+        std::lock_guard<std::mutex> lock(mutex_);
+        counters_[sensor].masks_seen = true;
+      });
+      sub.info->registerCallback([this, sensor](const sensor_msgs::CameraInfo::ConstPtr&) { onMessage(sensor); });
+      sub.synchronizer = std::make_unique<Synchronizer>(*sub.skeletons, *sub.mask, *sub.info, 10);
+      sub.synchronizer->registerCallback(
+          boost::bind(&FusionRos::onCapture, this, sensor, boost::placeholders::_1,
+                      boost::placeholders::_2, boost::placeholders::_3));
+    }
     diagnostics_.add("sensor " + sub.name, boost::bind(&FusionRos::diagnoseSensor, this, sensor,
                                                        boost::placeholders::_1));
   }
@@ -170,16 +191,24 @@ void FusionRos::checkFloods() {
                    "at max_capture_rate %.0f Hz); not listened to for %.1f s", name_.c_str(),
                    sub.name.c_str(), stop.rate, params.max_rate, params.max_rate / 3.0, params.pause);
     sub.skeletons->unsubscribe();
-    sub.mask->unsubscribe();
-    sub.info->unsubscribe();
+    if (sub.mask) sub.mask->unsubscribe();
+    if (sub.info) sub.info->unsubscribe();
   }
   for (int sensor : decisions.resume) {
     SensorSubscription& sub = subscriptions_[sensor];
     ROS_INFO_THROTTLE_NAMED(10.0, name_, "%s: sensor %s: listening again after its flood", name_.c_str(), sub.name.c_str());
     sub.skeletons->subscribe();
-    sub.mask->subscribe();
-    sub.info->subscribe();
+    if (sub.mask) sub.mask->subscribe();
+    if (sub.info) sub.info->subscribe();
   }
+}
+
+void FusionRos::onSkeletons(int sensor, const SkeletonArray::ConstPtr& skeletons) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (counters_[sensor].masks_seen) return;  // paired with its mask by the synchronizer
+  }
+  onCapture(sensor, skeletons, nullptr, nullptr);
 }
 
 void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
@@ -194,7 +223,7 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
   try {
     geometry_msgs::TransformStamped to_world =
         tf_buffer_.lookupTransform(world_frame_, skeletons->header.frame_id, stamp);
-    frame = sensorFrameFromMessages(*skeletons, *mask, *info, fromMsg(to_world.transform),
+    frame = sensorFrameFromMessages(*skeletons, mask.get(), info.get(), fromMsg(to_world.transform),
                                     max_joint_distance_, &problems);
     frame.name = sub.name;
   } catch (const tf2::TransformException& error) {
@@ -228,7 +257,10 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
   {
     std::lock_guard<std::mutex> lock(mutex_);
     SensorCounters& counters = counters_[sensor];
+    // The first capture with a mask may repeat one just fused from the skeletons alone.
+    if (mask && counters.skeletons_only > 0 && stamp.toSec() == counters.last_stamp) return;
     ++counters.captures;
+    if (!mask) ++counters.skeletons_only;
     if (!problem.empty()) {
       ++(no_transform ? counters.no_transform : counters.invalid);
       counters.last_problem = problem;
@@ -433,6 +465,8 @@ void FusionRos::publishDebugImage(const std::vector<SensorFrame>& inputs,
     core::everyonesPixels(inputs[k], &views[k].mask);
     views[k].camera = inputs[k].camera;
     views[k].name = sensor_names_[k];  // also for a sensor absent from this frame
+    // A capture of skeletons alone has no intrinsics (sensorFrameFromMessages).
+    if (inputs[k].present && inputs[k].camera.intrinsics().width <= 0) views[k].name += " (no mask)";
   }
   const cv::Mat overlay = core::debugOverlay(views, fused, renderer_, debug_image_width_);
   debug_publisher_.publish(rgbImageToMsg(overlay, header));
@@ -448,7 +482,9 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   counters.captures_reported = counters.captures;
   counters.reported_at = wall_now;
   const double age = counters.last_stamp > 0.0 ? now - counters.last_stamp : NAN;
-  const long unpaired = counters.messages - 3 * counters.captures;
+  // A capture is three messages, or one from the skeletons alone.
+  const long unpaired =
+      counters.messages - 3 * (counters.captures - counters.skeletons_only) - counters.skeletons_only;
   const bool gone = grouper_->isGone(sensor, wall_now.toSec());
   if (flood_guard_->paused(sensor)) {
     status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
@@ -462,6 +498,10 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   } else {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "fusing");
   }
+  status.add("masks", !counters.masks_expected ? "none (listed in ~sensors_without_masks)"
+                     : counters.masks_seen       ? "used"
+                                                 : "none received yet (skeletons fused alone)");
+  status.add("captures fused from the skeletons alone", counters.skeletons_only);
   status.add("capture rate (Hz)", rate);
   status.add("age of the newest capture (s)", age);
   status.add("captures", counters.captures);

@@ -48,8 +48,10 @@ SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
     const ros::Time when = simulationTime(std::max(0.0, capture.stamp));
     const std::string ns = "/" + sensor.name;
     bag.write(ns + "/skeletons", when, skeletonsMessage(capture, sensor));
-    bag.write(ns + "/user_mask", when, userMaskMessage(capture, sensor));
-    bag.write(ns + "/camera_info", when, cameraInfoMessage(capture, sensor));
+    if (sensor.masks) {
+      bag.write(ns + "/user_mask", when, userMaskMessage(capture, sensor));
+      bag.write(ns + "/camera_info", when, cameraInfoMessage(capture, sensor));
+    }
     if (depth) {
       bag.write(ns + "/depth/image_raw", when, depthMessage(capture, sensor));
       bag.write(ns + "/depth/camera_info", when, depthCameraInfoMessage(capture, sensor));

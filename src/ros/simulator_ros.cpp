@@ -31,6 +31,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     throw std::invalid_argument("~rate " + std::to_string(spec_.rate) + " Hz must be within 0..120 (0: the rig file's)");
   }
   pnh_.param("depth", spec_.depth_images, false);
+  spec_.sensors_without_masks = stringListParam(pnh_, "sensors_without_masks", {});
   pnh_.param("loop", loop_, true);
   mocap_rate_ = numberParam(pnh_, "mocap_rate", 120.0);
   if (!(mocap_rate_ > 0.0 && mocap_rate_ <= 1000.0)) {
@@ -70,8 +71,10 @@ void SimulatorRos::start(const ros::SteadyTimerEvent&) {
   for (const sim::SensorConfig& sensor : rig_.sensors) {
     SensorPublishers publishers;
     publishers.skeletons = nh_.advertise<SkeletonArray>(sensor.name + "/skeletons", 10);
-    publishers.user_mask = nh_.advertise<sensor_msgs::Image>(sensor.name + "/user_mask", 10);
-    publishers.camera_info = nh_.advertise<sensor_msgs::CameraInfo>(sensor.name + "/camera_info", 10);
+    if (sensor.masks) {
+      publishers.user_mask = nh_.advertise<sensor_msgs::Image>(sensor.name + "/user_mask", 10);
+      publishers.camera_info = nh_.advertise<sensor_msgs::CameraInfo>(sensor.name + "/camera_info", 10);
+    }
     if (spec_.depth_images) {
       publishers.depth = nh_.advertise<sensor_msgs::Image>(sensor.name + "/depth/image_raw", 10);
       publishers.depth_info =
@@ -142,14 +145,16 @@ void SimulatorRos::tick(const ros::SteadyTimerEvent&) {
     const sim::SensorConfig& sensor = rig_.sensors[pending_.sensor];
     const SensorPublishers& publishers = publishers_[pending_.sensor];
     SkeletonArray skeletons = skeletonsMessage(pending_, sensor);
-    sensor_msgs::Image mask = userMaskMessage(pending_, sensor);
-    sensor_msgs::CameraInfo info = cameraInfoMessage(pending_, sensor);
     restamp(&skeletons, origin_, pending_.stamp);
-    restamp(&mask, origin_, pending_.stamp);
-    restamp(&info, origin_, pending_.stamp);
     publishers.skeletons.publish(skeletons);
-    publishers.user_mask.publish(mask);
-    publishers.camera_info.publish(info);
+    if (sensor.masks) {
+      sensor_msgs::Image mask = userMaskMessage(pending_, sensor);
+      sensor_msgs::CameraInfo info = cameraInfoMessage(pending_, sensor);
+      restamp(&mask, origin_, pending_.stamp);
+      restamp(&info, origin_, pending_.stamp);
+      publishers.user_mask.publish(mask);
+      publishers.camera_info.publish(info);
+    }
     if (sensor_markers_publisher_.getNumSubscribers() > 0 && !pending_.users.empty()) {
       // Each sensor's raw skeletons in its own colour, in its own optical frame.
       static const std_msgs::ColorRGBA palette[] = {colour(0.2f, 0.6f, 1.0f), colour(1.0f, 0.8f, 0.1f),

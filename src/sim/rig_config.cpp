@@ -94,6 +94,13 @@ class RigReader {
       sensor.rate = number(node["rate"], where + ".rate");
       if (!(sensor.rate > 0.0 && sensor.rate <= 1000.0)) fail(where + ".rate", "must be in (0, 1000] Hz");
     }
+    if (node["masks"]) {
+      try {
+        sensor.masks = node["masks"].as<bool>();
+      } catch (const YAML::Exception&) {
+        fail(where + ".masks", "must be true or false");
+      }
+    }
     return sensor;
   }
 

@@ -220,13 +220,19 @@ core::SensorInput toSensorInput(const SensorCapture& capture, const SensorConfig
   input.camera = sensor.camera();
   input.name = sensor.name;  // the engine names the sensor in its messages
   input.has_skeleton = user < capture.users.size();
+  if (!sensor.masks) {
+    // Skeletons alone, as the fusion nodelet takes them: the pose without intrinsics.
+    input.camera = core::PinholeCamera(core::CameraIntrinsics(), input.camera.worldToCamera());
+  }
   if (input.has_skeleton) {
     const NiteOutput& nite = capture.users[user];
     input.skeleton = core::transformed(nite.skeleton, input.camera.worldToCamera().inverse());
+    if (!sensor.masks) return input;
     input.mask = core::maskOfLabel(capture.user_map.data(), capture.width, capture.height,
                                    capture.width, nite.user_id);
     return input;
   }
+  if (!sensor.masks) return input;
   input.mask = core::BinaryMask(capture.width, capture.height);
   for (size_t i = 0; i < capture.user_map.size(); ++i) {
     if (capture.user_map[i] != 0) input.mask.pixels[i] = 1;

@@ -14,6 +14,20 @@ RigSimulator makeSimulator(const SimulationSpec& spec) {
   if (spec.rate > 0.0) {
     for (SensorConfig& sensor : rig.sensors) sensor.rate = spec.rate;
   }
+  for (const std::string& name : spec.sensors_without_masks) {
+    bool found = false;
+    for (SensorConfig& sensor : rig.sensors) {
+      if (name != "all" && sensor.name != name) continue;
+      sensor.masks = false;
+      found = true;
+    }
+    if (!found) {
+      std::string names;
+      for (const SensorConfig& sensor : rig.sensors) names += (names.empty() ? "" : ", ") + sensor.name;
+      throw std::invalid_argument("no sensor " + name + " to take the masks from in " +
+                                  spec.rig_file + " (its sensors: " + names + "; or all)");
+    }
+  }
   const bool from_file = !spec.scene_file.empty();
   const Scene scene = from_file ? loadScene(spec.scene_file) : sceneOfMotions(spec.motions, spec.duration);
   std::vector<PlacedMotion> people;

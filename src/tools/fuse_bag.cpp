@@ -1,6 +1,7 @@
 // fuse_bag: the fusion of a bag, offline and deterministic, as fast as the machine can.
 //   rosrun skeleton_fusion fuse_bag --input IN.bag --output OUT.bag [--params FILE]
 //        [--methods full,viterbi_only,kalman0] [--sensors xtion1,xtion2] [--world-frame world]
+//        [--without-masks all|xtion1,...]
 //        [--sync-window S] [--max-wait S] [--max-joint-distance M]
 // `--name VALUE` or `--name=VALUE`; --help lists every option with its default (--params: the
 // package's config/fusion.yaml, and its method) and bounds. A bad command line exits 2 with one
@@ -44,6 +45,10 @@ int main(int argc, char** argv) {
                     core::fusionMethodNames());
   command_line.list("sensors", &options.sensors, "X,Y", "the sensors to fuse, by namespace",
                     "every <name>/skeletons topic of the bag");
+  command_line.list("without-masks", &options.sensors_without_masks, "all|X,Y",
+                    "sensors whose user masks are ignored (fused from their skeletons alone, "
+                    "without the observation term), to measure what the masks bring",
+                    "none (a sensor without a user_mask topic is fused so anyway)");
   command_line.text("world-frame", &options.world_frame, "FRAME",
                     "the frame of the fused skeletons");
   command_line.number("sync-window", &options.grouping.sync_window, "S",
@@ -76,6 +81,12 @@ int main(int argc, char** argv) {
                  summary.fused, summary.unpaired, summary.no_transform, summary.bad_captures,
                  summary.far_joints, options.max_joint_distance, summary.refused_masks,
                  summary.bag_seconds, seconds, summary.bag_seconds / std::max(1e-9, seconds));
+    if (!summary.sensors_without_masks.empty()) {
+      std::string names;
+      for (const std::string& name : summary.sensors_without_masks) names += (names.empty() ? "" : ", ") + name;
+      std::fprintf(stderr, "fuse_bag: without masks (no user_mask topic, or --without-masks), "
+                   "fused from their skeletons alone: %s\n", names.c_str());
+    }
     if (!summary.first_far_joint.empty()) {
       std::fprintf(stderr, "fuse_bag: first joint refused: %s\n", summary.first_far_joint.c_str());
     }

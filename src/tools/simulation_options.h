@@ -37,6 +37,10 @@ class SimulationOptions {
                  "package's config/scene_NAME.yaml (two_people_crossing, experimenter_walks_in, "
                  "three_people); replaces --motion");
     options.whole("seed", &spec->seed, "N", "seed of the sensors' errors");
+    options.list("no-masks", &spec->sensors_without_masks, "all|X,Y",
+                 "sensors that publish skeletons only (no user_mask, no camera_info), as a "
+                 "Kinect under its own tracker: all, or by name",
+                 "those the rig file gives masks: false");
     options.number("duration", &spec->duration, "S", Bounds::aboveZero(kMaxDuration, "s"),
                    "seconds to simulate: a built-in motion is made so long, a BVH clip cut",
                    "the motion's own");

@@ -1,7 +1,7 @@
 // bench_fusion: per-frame cost of FusionEngine::process on the synthetic scene, and of
 // PersonFusion::process (association, track management and one engine per person) on several
 // people. Arguments: sensors K, mask width (160 or 640, 4:3), render width, method index;
-// people, sensors for the several-people rows.
+// people, sensors for the several-people rows. mask_w 0: sensors without masks.
 // Targets (issue 2): K = 3 at 160x120 under 200 us; K = 8 at 640x480 under 2 ms, one core.
 //   bench_fusion --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -16,14 +16,22 @@ namespace sf = skeleton_fusion::core;
 
 namespace {
 
+// mask_width 0: sensors without masks (skeletons alone, the camera's pose without intrinsics).
 std::vector<sf::SyntheticFrame> makeFrames(int sensors, int mask_width, int count) {
   sf::SyntheticSceneParams params;
   params.sensor_count = sensors;
-  params.mask_width = mask_width;
-  params.mask_height = mask_width * 3 / 4;
+  params.mask_width = mask_width > 0 ? mask_width : 160;
+  params.mask_height = params.mask_width * 3 / 4;
   sf::SyntheticScene scene(params);
   std::vector<sf::SyntheticFrame> frames;
-  for (int i = 0; i < count; ++i) frames.push_back(scene.nextFrame());
+  for (int i = 0; i < count; ++i) {
+    frames.push_back(scene.nextFrame());
+    if (mask_width > 0) continue;
+    for (sf::SensorInput& input : frames.back().inputs) {
+      input.mask = sf::BinaryMask();
+      input.camera = sf::PinholeCamera(sf::CameraIntrinsics(), input.camera.worldToCamera());
+    }
+  }
   return frames;
 }
 
@@ -114,6 +122,8 @@ BENCHMARK(BM_FusionFrame)
     ->Args({8, 640, 640, kFullMirror})
     ->Args({3, 160, 160, kFull})
     ->Args({3, 160, 160, kKalman0})
+    ->Args({3, 0, 160, kFullMirror})
+    ->Args({8, 0, 160, kFullMirror})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SeveralPeopleFrame)
     ->ArgNames({"people", "K"})

@@ -95,4 +95,10 @@ TEST(InputPlausibility, AFrameIsCheckedAgainstTheSensorsThatSawThePersonElseThos
   positions = sf::observingSensorPositions(inputs);
   ASSERT_EQ(positions.size(), 2u);
   EXPECT_NEAR((positions[0] - Eigen::Vector3d(3.0, 0.0, 1.0)).norm(), 0.0, 1e-9);
+  // A sensor without masks has no intrinsics; its skeleton counts by its pose all the same.
+  inputs[2].users[1].has_skeleton = true;
+  inputs[2].camera = sf::PinholeCamera(sf::CameraIntrinsics(), inputs[2].camera.worldToCamera());
+  positions = sf::observingSensorPositions(inputs);
+  ASSERT_EQ(positions.size(), 1u);
+  EXPECT_NEAR((positions[0] - Eigen::Vector3d(0.0, 3.0, 1.0)).norm(), 0.0, 1e-9);
 }

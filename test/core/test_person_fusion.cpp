@@ -284,3 +284,70 @@ TEST(PersonFusion, SensorFramesOfAGroupAreSpreadBySensorIndex) {
   EXPECT_TRUE(frames[2].present);
   EXPECT_EQ(frames[2].users.size(), 2u);
 }
+
+TEST(PersonFusion, SensorsWithoutMasksOrIntrinsicsStartAndKeepTracks) {
+  // Every sensor gives skeletons alone and no camera_info (a Kinect under its own tracker): no
+  // field of view to say which sensors should see a place, so those with someone there count.
+  // Both people get a track of their own from start_frames on, and keep it.
+  PersonFusion fusion(fullMirror());
+  SyntheticPeople scene = twoPeople();
+  std::array<int, 2> first_ids{-1, -1};
+  double error_sum[2] = {0.0, 0.0};
+  int scored = 0;
+  for (int f = 0; f < 120; ++f) {
+    std::vector<SensorFrame> frames = scene.next();
+    for (SensorFrame& frame : frames) {
+      frame.camera = PinholeCamera(CameraIntrinsics(), frame.camera.worldToCamera());
+      for (SensorUser& user : frame.users) user.mask = BinaryMask();
+    }
+    const std::vector<PersonEstimate> estimates = fusion.process(scene.stamp(), frames);
+    if (f < fullMirror().tracking.start_frames - 1) {
+      EXPECT_TRUE(estimates.empty()) << "frame " << f;
+      continue;
+    }
+    ASSERT_EQ(estimates.size(), 2u) << "frame " << f;
+    // Each track by the person whose torso it holds: without masks a track may take a
+    // mirrored path for a while (arms and legs 0.4 m off), but it stays with its person.
+    std::array<int, 2> ids{-1, -1};
+    for (const PersonEstimate& estimate : estimates) {
+      for (int person = 0; person < 2; ++person) {
+        const double torso_error = (estimate.output.skeleton.positions[kTorso] -
+                                    scene.truth()[person].positions[kTorso]).norm();
+        if (torso_error < 0.3) ids[person] = estimate.track_id;
+      }
+    }
+    if (first_ids[0] < 0) first_ids = ids;
+    EXPECT_EQ(ids, first_ids) << "frame " << f;
+    for (const PersonEstimate& estimate : estimates) {
+      const int person = estimate.track_id == first_ids[0] ? 0 : 1;
+      error_sum[person] += meanJointError(estimate.output.skeleton, scene.truth()[person]);
+    }
+    ++scored;
+  }
+  EXPECT_NE(first_ids[0], first_ids[1]);
+  EXPECT_EQ(fusion.trackingStats().started, 2);
+  EXPECT_EQ(fusion.trackingStats().ended, 0);
+  EXPECT_EQ(fusion.engineStats().input.rejected_masks, 0);
+  // Measured: 51 mm and 117 mm (the second person, nearer the sensors, goes mirrored in frames
+  // 76-89: no silhouette to prefer a sensor's skeleton, the dynamic model alone chooses); with
+  // masks both are under 80 mm (TwoPeopleKeepTheirOwnTracksWhateverLabelsTheSensorsGive).
+  EXPECT_LT(error_sum[0] / scored, 0.07);
+  EXPECT_LT(error_sum[1] / scored, 0.14);
+
+  // A lone sensor's ghost still starts nothing: one of three is no majority.
+  PersonFusion lone(fullMirror());
+  SyntheticScene single;
+  for (int f = 0; f < 20; ++f) {
+    const SyntheticFrame frame = single.nextFrame();
+    std::vector<SensorFrame> frames = framesOf(frame.inputs, 1);
+    const Skeleton standing = walkingSkeleton(0.0);
+    const Eigen::Vector3d torso = standing.positions[kTorso];
+    frames[0].users.push_back(userWithSkeleton(9, shifted(standing, {-torso.x(), -torso.y(), 0.0})));
+    for (SensorFrame& sensor : frames) {
+      sensor.camera = PinholeCamera(CameraIntrinsics(), sensor.camera.worldToCamera());
+      for (SensorUser& user : sensor.users) user.mask = BinaryMask();
+    }
+    lone.process(frame.stamp, frames);
+  }
+  EXPECT_EQ(lone.tracks().size(), 1u);
+}

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <deque>
 #include <map>
+#include <set>
 
 #include "skeleton_fusion/ros/bag_fusion.h"
 #include "skeleton_fusion/config/fusion_params_file.h"
@@ -253,4 +254,70 @@ TEST(BagFusion, AbsurdJointsAndMasksOfAnotherAspectRatioAreRefusedNamingTheSenso
     }
   }
   EXPECT_GT(joints, 3 * 15 * 150);
+}
+
+TEST(BagFusion, AMixedRigFusesItsSensorsWithoutMasksFromTheirSkeletonsAlone) {
+  // The same walk with xtion2 publishing skeletons only (no user_mask, no camera_info): it is
+  // never waited on for a mask, and every instant is fused as with the full rig.
+  const std::string mixed_input = testing::TempDir() + "bag_fusion_mixed_input.bag";
+  sf::SimulationBagOptions simulation;
+  simulation.simulation.rig_file = SKELETON_FUSION_SOURCE_DIR "/config/rig_3_xtion.yaml";
+  simulation.simulation.errors_file = SKELETON_FUSION_SOURCE_DIR "/config/nite_error_model.yaml";
+  simulation.simulation.motions = {"builtin:walk_circle"};
+  simulation.simulation.duration = 6.0;
+  simulation.simulation.sensors_without_masks = {"xtion2"};
+  simulation.output = mixed_input;
+  sf::writeSimulationBag(simulation);
+  const auto input_topics = skeletonTopics(mixed_input);
+  {
+    rosbag::Bag bag(mixed_input, rosbag::bagmode::Read);
+    rosbag::View view(bag);
+    std::set<std::string> topics;
+    for (const rosbag::ConnectionInfo* connection : view.getConnections()) topics.insert(connection->topic);
+    EXPECT_EQ(topics.count("/xtion2/user_mask") + topics.count("/xtion2/camera_info"), 0u);
+    EXPECT_EQ(topics.count("/xtion1/user_mask"), 1u);
+  }
+
+  sf::BagFusionOptions options = fusionOptions(testing::TempDir() + "bag_fusion_mixed.bag");
+  options.input = mixed_input;
+  const sf::BagFusionSummary mixed = sf::fuseBag(options);
+  const sf::BagFusionSummary full = sf::fuseBag(fusionOptions(testing::TempDir() + "bag_fusion_full.bag"));
+  EXPECT_EQ(mixed.sensors_without_masks, (std::vector<std::string>{"xtion2"}));
+  EXPECT_TRUE(full.sensors_without_masks.empty());
+  EXPECT_EQ(mixed.unpaired, 0);
+  EXPECT_EQ(mixed.captures, full.captures);
+  EXPECT_EQ(mixed.groups, full.groups);
+  EXPECT_EQ(mixed.fused, full.fused);
+  EXPECT_EQ(mixed.unmasked_skeletons, 0);  // no mask expected: nothing to report
+
+  // Every mask ignored: the fusion runs on the skeletons, the Kalman filter and the dynamic
+  // model alone; still fused at every instant, and still better than the Kalman filter alone.
+  options.output = testing::TempDir() + "bag_fusion_no_masks.bag";
+  options.input = simulatedBag();
+  options.sensors_without_masks = {"all"};
+  const sf::BagFusionSummary none = sf::fuseBag(options);
+  EXPECT_EQ(none.sensors_without_masks, (std::vector<std::string>{"xtion1", "xtion2", "xtion3"}));
+  EXPECT_EQ(none.fused, full.fused);
+
+  auto truth_of = [](const std::string& path) {
+    auto topics = skeletonTopics(path);
+    return std::deque<sf::SkeletonArray::ConstPtr>(topics["/mocap/skeletons"].begin(),
+                                                  topics["/mocap/skeletons"].end());
+  };
+  auto error_of = [&](const std::string& path, const std::string& topic) {
+    return sf::test::errorAgainstTruth(skeletonTopics(path)[topic], truth_of(path));
+  };
+  const auto full_error = error_of(testing::TempDir() + "bag_fusion_full.bag", "/fusion/skeletons");
+  const auto mixed_error = error_of(testing::TempDir() + "bag_fusion_mixed.bag", "/fusion/skeletons");
+  const auto none_error = error_of(options.output, "/fusion/skeletons");
+  const auto kalman0_error = error_of(options.output, "/fusion/kalman0/skeletons");
+  std::printf("masks on every sensor %.1f mm, xtion2 without %.1f mm, none %.1f mm (kalman0 %.1f mm)\n",
+              1e3 * full_error.mean, 1e3 * mixed_error.mean, 1e3 * none_error.mean,
+              1e3 * kalman0_error.mean);
+  ASSERT_GT(none_error.joints, 15 * 150);
+  EXPECT_LT(mixed_error.mean, 0.08) << mixed_error.mean;
+  EXPECT_LT(none_error.mean, kalman0_error.mean);
+
+  options.sensors_without_masks = {"xtion9"};
+  EXPECT_THROW(sf::fuseBag(options), std::invalid_argument);
 }

@@ -196,7 +196,7 @@ TEST(Conversions, MaskOfAnotherAspectRatioIsLeftOutAndTheCameraKeepsItsSize) {
   Capture c = capture(100, 240);
   sf::CaptureProblems problems;
   const sf::core::SensorFrame input = sf::sensorFrameFromMessages(
-      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
+      c.skeletons, &c.mask, &c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
   ASSERT_EQ(input.users.size(), 1u);
   EXPECT_TRUE(input.users[0].mask.empty());
   EXPECT_TRUE(input.users[0].has_skeleton);
@@ -211,7 +211,7 @@ TEST(Conversions, MaskOfAnotherAspectRatioIsLeftOutAndTheCameraKeepsItsSize) {
   // Scaled alike in both directions: used, the camera scaled to it (fx 285 / 2).
   c = capture(160, 120);
   const sf::core::SensorFrame half = sf::sensorFrameFromMessages(
-      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
+      c.skeletons, &c.mask, &c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
   EXPECT_TRUE(problems.refused_mask.empty()) << problems.refused_mask;
   ASSERT_EQ(half.users.size(), 1u);
   EXPECT_EQ(half.users[0].mask.width, 160);
@@ -230,7 +230,7 @@ TEST(Conversions, JointsFarFromTheSensorAreRemovedAndListed) {
   to_world.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
   sf::CaptureProblems problems;
   const sf::core::SensorFrame frame =
-      sf::sensorFrameFromMessages(c.skeletons, c.mask, c.info, to_world, 10.0, &problems);
+      sf::sensorFrameFromMessages(c.skeletons, &c.mask, &c.info, to_world, 10.0, &problems);
   ASSERT_EQ(frame.users.size(), 1u);
   const sf::core::SensorUser& input = frame.users[0];
   ASSERT_EQ(problems.far_joints.size(), 2u);
@@ -262,7 +262,7 @@ TEST(Conversions, EveryUserOfACaptureHasItsOwnPixels) {
   }
   sf::CaptureProblems problems;
   const sf::core::SensorFrame frame = sf::sensorFrameFromMessages(
-      c.skeletons, c.mask, c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
+      c.skeletons, &c.mask, &c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
   ASSERT_EQ(frame.users.size(), 5u);  // 1, 2, 4, 300 with skeletons, then 3 from the map
   const int ids[] = {1, 2, 4, 300, 3};
   const int areas[] = {2, 3, 0, 0, 1};
@@ -280,4 +280,45 @@ TEST(Conversions, EveryUserOfACaptureHasItsOwnPixels) {
   const std::string text = sf::describeUnmaskedSkeletons(problems);
   EXPECT_NE(text.find("user_id 300 is above the mask's 8-bit labels"), std::string::npos) << text;
   EXPECT_NE(text.find("user_id 4 has no pixel in the user mask"), std::string::npos) << text;
+}
+
+TEST(Conversions, ASensorWithoutMasksGivesItsSkeletonsAndItsPoseOnly) {
+  // Skeletons alone (a Kinect under its own tracker): user ids 0 and 300 are no problem, as no
+  // label has to carry them; the camera has the pose but no intrinsics.
+  Capture c = capture(320, 240);
+  sf::Skeleton other = c.skeletons.skeletons[0];
+  for (uint16_t id : {0, 300}) {
+    other.user_id = id;
+    c.skeletons.skeletons.push_back(other);
+  }
+  Eigen::Isometry3d to_world = Eigen::Isometry3d::Identity();
+  to_world.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
+  sf::CaptureProblems problems;
+  const sf::core::SensorFrame frame =
+      sf::sensorFrameFromMessages(c.skeletons, nullptr, nullptr, to_world, 10.0, &problems);
+  ASSERT_EQ(frame.users.size(), 3u);
+  for (const sf::core::SensorUser& user : frame.users) {
+    EXPECT_TRUE(user.has_skeleton);
+    EXPECT_TRUE(user.mask.empty());
+  }
+  EXPECT_EQ(problems.unmaskedSkeletons(), 0);
+  EXPECT_TRUE(problems.refused_mask.empty());
+  EXPECT_EQ(frame.camera.intrinsics().width, 0);
+  EXPECT_NEAR((frame.camera.position() - Eigen::Vector3d(1.0, 2.0, 3.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((frame.users[2].skeleton.positions[sf::core::kTorso] - Eigen::Vector3d(1.1, 2.0, 5.0)).norm(), 0.0, 1e-12);
+
+  // With its camera_info: the intrinsics at the camera's own size.
+  const sf::core::SensorFrame with_info =
+      sf::sensorFrameFromMessages(c.skeletons, nullptr, &c.info, to_world, 10.0, &problems);
+  EXPECT_EQ(with_info.camera.intrinsics().width, 320);
+  EXPECT_DOUBLE_EQ(with_info.camera.intrinsics().fx, 285.0);
+  EXPECT_TRUE(with_info.users[0].mask.empty());
+
+  // A mask without its camera_info cannot be placed: refused, naming the frame.
+  try {
+    sf::sensorFrameFromMessages(c.skeletons, &c.mask, nullptr, to_world, 10.0, &problems);
+    ADD_FAILURE() << "a mask without camera_info was taken";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("xtion3_depth_optical_frame"), std::string::npos) << error.what();
+  }
 }

@@ -80,3 +80,12 @@ TEST(RigConfig, BadFilesNameTheKey) {
   EXPECT_NE(errorOf("sensors: []").find("non-empty"), std::string::npos);
   EXPECT_THROW(loadRigConfig("/nonexistent/rig.yaml"), RigConfigError);
 }
+
+TEST(RigConfig, ASensorMayPublishSkeletonsOnly) {
+  EXPECT_TRUE(parseRigConfig(kGoodSensor, "test.yaml").sensors[0].masks);
+  const std::string without = std::string(kGoodSensor) + "    masks: false\n";
+  EXPECT_FALSE(parseRigConfig(without, "test.yaml").sensors[0].masks);
+  const std::string error = errorOf(std::string(kGoodSensor) + "    masks: sometimes\n");
+  EXPECT_NE(error.find("masks"), std::string::npos) << error;
+  EXPECT_NE(error.find("true or false"), std::string::npos) << error;
+}

@@ -39,7 +39,7 @@ std::vector<FarJoint> withholdImplausibleJoints(Skeleton* fused,
                                                 double max_distance);
 
 // The positions to check a fused frame against: the sensors that gave a skeleton (of anybody)
-// to it, else every sensor present in it (one whose camera is usable).
+// to it, else every sensor present in it (with or without intrinsics: the pose is what counts).
 std::vector<Eigen::Vector3d> observingSensorPositions(const std::vector<SensorFrame>& frames);
 
 // "left_hand at 1.73205e+30 m, head at 1.7e+06 m (over 10 m)", for log lines.

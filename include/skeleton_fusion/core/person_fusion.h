@@ -78,7 +78,8 @@ class PersonFusion {
   // tracks' last estimates rendered into the sensor): one NiTE user over two people.
   bool maskCoversOtherPerson(const PinholeCamera& camera, const BinaryMask& mask, const Track& own,
                              const Track& other);
-  // How many sensors must agree for a track to start at `place`.
+  // How many sensors must agree for a track to start at `place`: a majority of those whose
+  // image and range hold it (a sensor without intrinsics: the Xtion's field of view assumed).
   int sensorsRequired(const std::vector<SensorFrame>& frames, const Eigen::Vector3d& place) const;
   // What track `track` is given of sensor `sensor`'s frame.
   void inputFor(int track, const SensorFrame& frame, int sensor,

@@ -21,6 +21,9 @@ struct BagFusionOptions {
   std::string input;
   std::string output;
   std::vector<std::string> sensors;         // empty: every <name>/skeletons topic of the bag
+  // Sensors whose masks are ignored (fused from their skeletons alone), by name, or "all": to
+  // measure what the masks bring. A sensor without a user_mask topic is so anyway.
+  std::vector<std::string> sensors_without_masks;
   std::string world_frame = "world";
   core::FusionParams params;                // the main method's; extra methods share the rest
   std::vector<std::string> extra_methods;   // e.g. kalman0, viterbi_only
@@ -30,7 +33,11 @@ struct BagFusionOptions {
 
 struct BagFusionSummary {
   std::vector<std::string> sensors;
-  long captures = 0;         // paired (skeletons, user_mask, camera_info) of one stamp
+  // Those without a user_mask topic in the bag: fused from their skeletons alone (no
+  // observation term), never waited on for a mask.
+  std::vector<std::string> sensors_without_masks;
+  long captures = 0;         // paired (skeletons, user_mask, camera_info) of one stamp, or
+                             // skeletons alone of a sensor without masks
   long unpaired = 0;         // messages whose partners never came
   long no_transform = 0;     // captures without a transform to the world frame
   long bad_captures = 0;     // captures refused (bad encoding, camera_info with zeros)

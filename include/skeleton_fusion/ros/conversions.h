@@ -56,7 +56,7 @@ struct CaptureProblems {
   }
 };
 
-// One sensor's capture (its three messages of one stamp) as the fusion core takes it: every
+// One sensor's capture (its three messages of one stamp, or its skeletons alone) as the fusion core takes it: every
 // skeleton moved to the world frame, each user's pixels of the user map as its mask (a label
 // with pixels but no skeleton is a user NiTE segments without tracking), the camera
 // (intrinsics from camera_info scaled to the mask, pose from sensor_to_world). Joints farther
@@ -64,11 +64,14 @@ struct CaptureProblems {
 // whose aspect ratio is not camera_info's (see maskCameraMismatch) is left out, the camera
 // keeping camera_info's size; a skeleton whose user_id is 0 or above the mask's 8-bit labels
 // is kept without a mask; of two skeletons with one user_id the first is kept; all are told in
-// `problems` when given. Throws std::invalid_argument naming the bad message and its values
-// when camera_info is unusable or the mask is not a label image.
+// `problems` when given. A sensor without masks gives user_mask nullptr (its skeletons are
+// fused without the observation term; any user_id will do) and camera_info nullptr or its
+// camera_info (nullptr: the camera has the pose only, intrinsics of zeros). Throws
+// std::invalid_argument naming the bad message and its values when camera_info is unusable,
+// the mask is not a label image, or a mask comes without camera_info.
 core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
-                                          const sensor_msgs::Image& user_mask,
-                                          const sensor_msgs::CameraInfo& camera_info,
+                                          const sensor_msgs::Image* user_mask,
+                                          const sensor_msgs::CameraInfo* camera_info,
                                           const Eigen::Isometry3d& sensor_to_world,
                                           double max_joint_distance,
                                           CaptureProblems* problems = nullptr);

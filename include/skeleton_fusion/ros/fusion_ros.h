@@ -10,6 +10,10 @@
 //
 // Parameters (private namespace; config/fusion.yaml documents the fusion's own):
 //   ~sensors        (string list) sensor namespaces, 1 to 16, each once   [xtion1, xtion2, xtion3]
+//   ~sensors_without_masks (string list) those of ~sensors that publish skeletons only (a
+//                   Kinect under its own tracker, openni_tracker): they are fused without the
+//                   observation term and never waited on for a mask. Any other sensor is too
+//                   until its first user_mask arrives (and paired exactly from then on)   []
 //   ~world_frame    (string) frame of the fused output (a leading / is dropped)   world
 //   ~tf_prefix      (string) prefix of the per-joint TF frames     fused/
 //   ~sync_window    (double) s, captures of one instant lie within this   1/60
@@ -29,7 +33,8 @@
 //            measurement_noise, velocity_decay, gate}, ~joint_speed_sigmas (15 values)
 // Live-tunable through dynamic_reconfigure (cfg/Fusion.cfg): method, mu, sigma, sigma_scale,
 // gate, lag.
-// Subscribes <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info; tf2 for extrinsics.
+// Subscribes <sensor>/skeletons, <sensor>/user_mask, <sensor>/camera_info (the two last not for
+// ~sensors_without_masks); tf2 for extrinsics.
 // Publishes fusion/skeletons (zero lag, world frame), fusion/skeletons_smoothed (fixed lag,
 // stamped with its own time), fusion/markers, fusion/debug_image (only while subscribed),
 // /diagnostics, and TF frames <tf_prefix><joint>_<track id>.
@@ -85,7 +90,7 @@ class FusionRos {
     std::unique_ptr<message_filters::Subscriber<SkeletonArray>> skeletons;
     std::unique_ptr<message_filters::Subscriber<sensor_msgs::Image>> mask;
     std::unique_ptr<message_filters::Subscriber<sensor_msgs::CameraInfo>> info;
-    std::unique_ptr<Synchronizer> synchronizer;
+    std::unique_ptr<Synchronizer> synchronizer;  // none for a sensor without masks
   };
   // What happened to one sensor's messages (under mutex_), for diagnostics.
   struct SensorCounters {
@@ -99,13 +104,19 @@ class FusionRos {
     long far_joints = 0;         // joints refused: farther than max_joint_distance
     long refused_masks = 0;      // masks left out: not camera_info's aspect ratio
     long unmasked_skeletons = 0;  // skeletons without a mask: user_id 0, over 255, or no pixel
+    bool masks_expected = true;   // false: listed in ~sensors_without_masks
+    bool masks_seen = false;      // a user_mask has come: captures are paired from then on
+    long skeletons_only = 0;      // captures fused from the skeletons alone
     std::string last_problem;
   };
 
   void onMessage(int sensor);
+  // A paired capture; mask and info are null for skeletons alone (a sensor without masks).
   void onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
                  const sensor_msgs::Image::ConstPtr& mask,
                  const sensor_msgs::CameraInfo::ConstPtr& info);
+  // Any skeletons message: a capture of its own while the sensor has sent no mask.
+  void onSkeletons(int sensor, const SkeletonArray::ConstPtr& skeletons);
   void onReconfigure(FusionConfig& config, uint32_t level);
   void checkFloods();  // stops listening to flooding sensors, and listens again after the pause
   void work();

@@ -9,6 +9,8 @@
 //   ~seed         (int)    random seed                   1
 //   ~rate         (double) Hz of every sensor; 0 = the rig file's   0
 //   ~depth        (bool)   publish <sensor>/depth/image_raw (16UC1 mm) and depth/camera_info  false
+//   ~sensors_without_masks (string list) sensors that publish skeletons only (no user_mask,
+//                 no camera_info), as a Kinect under its own tracker; [all]: every one   []
 //   ~mocap_rate   (double) Hz of /mocap/skeletons        120
 //   ~loop         (bool)   start again when the motion (scene) ends  true
 //   ~frame_prefix (string) prefix of every frame (world, sensors), e.g. rigA/   ""

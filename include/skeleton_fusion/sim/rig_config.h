@@ -18,6 +18,7 @@ struct SensorConfig {
   double min_range = 0.8;              // m, depth the sensor measures
   double max_range = 3.5;              // m
   double rate = 30.0;                  // Hz
+  bool masks = true;                   // false: skeletons only (a Kinect under its own tracker)
   std::string frame_prefix;            // of its frame, for several rigs on one TF tree (e.g. rigA/)
 
   // The sensor as a pinhole camera (world -> optical frame), image "up" towards world +z.
@@ -42,7 +43,7 @@ class RigConfigError : public std::runtime_error {
 
 // Reads a rig file. Each sensor needs name, position, look_at and intrinsics (fx, fy, cx, cy,
 // width, height, at the native resolution); `resolution: [w, h]` rescales them to the
-// published resolution; range and rate are optional. Throws RigConfigError naming the file,
+// published resolution; range, rate and masks (true: it publishes user masks) are optional. Throws RigConfigError naming the file,
 // the sensor and the key for a missing key, a wrong type, or an impossible value.
 RigConfig loadRigConfig(const std::string& path);
 // The same from YAML text; `source` names it in errors.

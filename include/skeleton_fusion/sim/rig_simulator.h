@@ -109,7 +109,8 @@ class RigSimulator {
 // A capture as the fusion core takes it, for the user at index `user` of capture.users: the
 // skeleton moved to the world frame, that user's pixels of the user map as the mask, the
 // sensor's camera. Without such a user: no skeleton, and every labelled pixel as the mask (one
-// person: theirs). (The ROS fusion nodelet builds the same from the messages and tf2.)
+// person: theirs). A sensor without masks (SensorConfig::masks false): no mask, and the camera
+// without intrinsics. (The ROS fusion nodelet builds the same from the messages and tf2.)
 core::SensorInput toSensorInput(const SensorCapture& capture, const SensorConfig& sensor,
                                 size_t user = 0);
 

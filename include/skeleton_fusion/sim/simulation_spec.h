@@ -21,6 +21,9 @@ struct SimulationSpec {
   double duration = 0.0;                // s; 0 = the motion's own. A scene: cut to this
   double rate = 0.0;                    // Hz; above 0 replaces every sensor's rate (20: the paper's)
   bool depth_images = false;
+  // Sensors that publish skeletons only (no user_mask, no camera_info), by name; "all": every
+  // sensor. Added to those the rig file gives `masks: false`.
+  std::vector<std::string> sensors_without_masks;
   // A BVH motion only: how the file is read (joint map, metres per unit, T-pose skipping,
   // position channels, warnings), and whether its mean torso is moved over the rig's centre.
   BvhLoadOptions bvh;
