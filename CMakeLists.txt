@@ -28,14 +28,14 @@ generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 set(SKELETON_FUSION_LIBRARIES
   skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver
-  skeleton_fusion_params_file skeleton_fusion_ros_common skeleton_fusion_fusion_ros
+  skeleton_fusion_params_file skeleton_fusion_joint_map_file skeleton_fusion_import skeleton_fusion_ros_common skeleton_fusion_fusion_ros
   skeleton_fusion_sim_ros skeleton_fusion_eval_ros skeleton_fusion_driver_ros
   skeleton_fusion_bag_tools)
 set(SKELETON_FUSION_NODELETS
   skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet)
 set(SKELETON_FUSION_EXECUTABLES
   fusion_node simulator_node xtion_driver_node rig_tf_node evaluation_node
-  simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas)
+  simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas import_skeletons)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -74,12 +74,23 @@ add_library(skeleton_fusion_core
   src/core/joint_frames.cpp
   src/core/assignment.cpp
   src/core/person_association.cpp
-  src/core/track_starter.cpp)
+  src/core/track_starter.cpp
+  src/core/joint_map.cpp)
 target_link_libraries(skeleton_fusion_core ${OpenCV_LIBS})
 
 # --- The fusion's parameters from a YAML file (fuse_bag, fusion_demo): ROS-free, yaml-cpp. ---
 add_library(skeleton_fusion_params_file src/config/fusion_params_file.cpp)
 target_link_libraries(skeleton_fusion_params_file skeleton_fusion_core ${YAML_CPP_LIBRARIES})
+
+# --- Joint maps from YAML (config/joint_map_*.yaml, the BVH maps): ROS-free, yaml-cpp. -------
+add_library(skeleton_fusion_joint_map_file src/config/joint_map_file.cpp)
+target_link_libraries(skeleton_fusion_joint_map_file skeleton_fusion_core ${YAML_CPP_LIBRARIES})
+
+# --- Importing tabular recordings (import_skeletons): ROS-free, yaml-cpp. ---------------------
+add_library(skeleton_fusion_import
+  src/import/import_format.cpp
+  src/import/recording_reader.cpp)
+target_link_libraries(skeleton_fusion_import skeleton_fusion_joint_map_file ${YAML_CPP_LIBRARIES})
 
 # --- Simulator core: ROS-free (Eigen, yaml-cpp). The simulated rig of the demo and tests. ----
 add_library(skeleton_fusion_sim
@@ -96,7 +107,7 @@ add_library(skeleton_fusion_sim
   src/sim/motion_source.cpp
   src/sim/scene.cpp
   src/sim/simulation_spec.cpp)
-target_link_libraries(skeleton_fusion_sim skeleton_fusion_core ${YAML_CPP_LIBRARIES})
+target_link_libraries(skeleton_fusion_sim skeleton_fusion_joint_map_file ${YAML_CPP_LIBRARIES})
 
 # --- Evaluation core: ROS-free. Accuracy against ground truth, the paper's Figure 4 and more. -
 add_library(skeleton_fusion_eval
@@ -167,9 +178,10 @@ target_link_libraries(skeleton_fusion_driver_ros skeleton_fusion_ros_common skel
 add_library(skeleton_fusion_bag_tools
   src/ros/simulation_bag.cpp
   src/ros/bag_fusion.cpp
-  src/ros/bag_evaluation.cpp)
+  src/ros/bag_evaluation.cpp
+  src/ros/import_bag.cpp)
 target_link_libraries(skeleton_fusion_bag_tools skeleton_fusion_sim_ros skeleton_fusion_eval_ros
-  skeleton_fusion_params_file ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
+  skeleton_fusion_params_file skeleton_fusion_import ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
 
 # --- Nodelets (ten lines each, a library each) and node wrappers ------------------------------
 add_library(skeleton_fusion_fusion_nodelet src/nodelets/fusion_nodelet.cpp)
@@ -197,6 +209,8 @@ add_executable(fuse_bag src/tools/fuse_bag.cpp)
 target_link_libraries(fuse_bag skeleton_fusion_bag_tools ${Boost_PROGRAM_OPTIONS_LIBRARY})
 add_executable(evaluate src/tools/evaluate.cpp)
 target_link_libraries(evaluate skeleton_fusion_bag_tools ${Boost_PROGRAM_OPTIONS_LIBRARY})
+add_executable(import_skeletons src/tools/import_skeletons.cpp)
+target_link_libraries(import_skeletons skeleton_fusion_bag_tools ${Boost_PROGRAM_OPTIONS_LIBRARY})
 add_executable(fusion_demo src/tools/fusion_demo.cpp)
 target_link_libraries(fusion_demo skeleton_fusion_sim skeleton_fusion_eval
   skeleton_fusion_params_file skeleton_fusion_ros_common ${Boost_PROGRAM_OPTIONS_LIBRARY})
@@ -235,7 +249,7 @@ if(CATKIN_ENABLE_TESTING)
       test_labelling_cues test_hypothesis_scorer
       test_frame_grouper test_person_fusion test_debug_overlay test_recent_samples
       test_joint_frames test_flood_guard test_input_plausibility test_assignment
-      test_person_association)
+      test_person_association test_joint_map)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_test_support gtest_main)
   endforeach()
@@ -246,6 +260,19 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_fusion_params_file skeleton_fusion_params_file gtest_main)
   target_compile_definitions(test_fusion_params_file PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # Joint map files and the importer's core (format files, rows): no master. The KERAAL files
+  # are read from ../shared when they are there.
+  foreach(import_test test_joint_map_file test_import_format test_recording_reader)
+    if(import_test STREQUAL test_joint_map_file)
+      catkin_add_gtest(${import_test} test/config/${import_test}.cpp)
+    else()
+      catkin_add_gtest(${import_test} test/import/${import_test}.cpp)
+    endif()
+    target_link_libraries(${import_test} skeleton_fusion_import gtest_main)
+    target_include_directories(${import_test} PRIVATE test/support)  # temp_dir.h
+    target_compile_definitions(${import_test} PRIVATE
+      SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
   # Simulator unit tests: no master. CMU files are read from ../shared when it is there.
   foreach(sim_test test_bvh_loader test_procedural_motion test_rig_config test_depth_renderer
       test_nite_error_model test_rig_simulator test_scene)
@@ -284,6 +311,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_simulation_bag test/ros/test_simulation_bag.cpp)
   target_link_libraries(test_simulation_bag skeleton_fusion_bag_tools gtest_main)
   target_compile_definitions(test_simulation_bag PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  # import_skeletons' bags, on generated files and the KERAAL recordings of ../shared.
+  catkin_add_gtest(test_import_bag test/ros/test_import_bag.cpp)
+  target_link_libraries(test_import_bag skeleton_fusion_bag_tools gtest_main)
+  target_include_directories(test_import_bag PRIVATE test/support)  # temp_dir.h
+  target_compile_definitions(test_import_bag PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_bag_fusion test/ros/test_bag_fusion.cpp)

@@ -12,6 +12,8 @@
 #include <cstring>
 #include <string_view>
 
+#include "skeleton_fusion/config/joint_map_file.h"
+
 namespace skeleton_fusion::sim {
 
 namespace {
@@ -343,18 +345,9 @@ void readMotion(BvhReader& reader, BvhClip& clip, size_t text_size) {
   }
 }
 
-// For each of the 15 skeleton joints, the BVH joints to average, each with its map line.
-struct JointMap {
-  struct Source {
-    std::string bvh_joint;
-    int line;
-  };
-  std::string origin;  // the map file, or the built-in map's description
-  std::array<std::vector<Source>, kJointCount> sources;
-};
-
-JointMap parseJointMap(const std::string& yaml_text, const std::string& origin) {
-  const auto lineOf = [](const YAML::Node& node) { return node.Mark().line + 1; };
+// A BVH joint map: the flat layout of config/bvh_map_cmu.yaml (each of the 15 joints -> BVH
+// joint names), read by the joint maps' shared reader (config/joint_map_file.h).
+JointMapSpec parseJointMap(const std::string& yaml_text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -366,52 +359,19 @@ JointMap parseJointMap(const std::string& yaml_text, const std::string& origin) 
                    "a joint map must map each of the 15 skeleton joints to a list "
                    "of BVH joint names");
   }
-  JointMap map;
-  map.origin = origin;
-  for (const auto& entry : root) {
-    const YAML::Node& key = entry.first;
-    const YAML::Node& value = entry.second;
-    const std::string name = key.IsScalar() ? key.Scalar() : std::string();
-    const int joint = core::jointIndex(name);
-    if (joint < 0) {
-      std::string known;
-      for (int j = 0; j < kJointCount; ++j) known += (j > 0 ? ", " : "") + core::jointName(j);
-      throw BvhError(origin, lineOf(key),
-                     quoted(name) + " is not one of the 15 skeleton joints (" + known + ")");
-    }
-    if (!map.sources[joint].empty()) {
-      throw BvhError(origin, lineOf(key), "skeleton joint " + quoted(name) + " is mapped twice");
-    }
-    std::vector<YAML::Node> names;
-    if (value.IsScalar()) {
-      names.push_back(value);
-    } else if (value.IsSequence()) {
-      for (const YAML::Node& item : value) names.push_back(item);
-    }
-    if (names.empty()) {
-      throw BvhError(
-          origin, lineOf(key),
-          "skeleton joint " + quoted(name) + " needs a BVH joint name or a list of them");
-    }
-    for (const YAML::Node& item : names) {
-      if (!item.IsScalar() || item.Scalar().empty()) {
-        throw BvhError(
-            origin, lineOf(item),
-            "the BVH joints of " + quoted(name) + " must be names (e.g. Head or Head/end)");
-      }
-      map.sources[joint].push_back({item.Scalar(), lineOf(item)});
-    }
+  JointMapSpec spec;
+  spec.origin = origin;
+  spec.source_kind = "BVH joint";
+  try {
+    spec.sources = readJointSources(root, origin, spec.source_kind, false);
+  } catch (const JointMapError& error) {
+    throw BvhError(error.file(), error.line(), error.cause());
   }
-  for (int joint = 0; joint < kJointCount; ++joint) {
-    if (map.sources[joint].empty()) {
-      throw BvhError(origin, 0, "no entry for skeleton joint " + quoted(core::jointName(joint)));
-    }
-  }
-  return map;
+  return spec;
 }
 
 // The built-in CMU map whose names the clip has.
-JointMap builtInJointMap(const BvhClip& clip, const std::string& bvh_path) {
+JointMapSpec builtInJointMap(const BvhClip& clip, const std::string& bvh_path) {
   if (clip.jointIndex("LeftUpLeg") >= 0) {
     return parseJointMap(kCmuMotionBuilderMap, "built-in joint map (CMU, MotionBuilder names)");
   }
@@ -423,22 +383,16 @@ JointMap builtInJointMap(const BvhClip& clip, const std::string& bvh_path) {
                  "nor LeftHip): give one in BvhLoadOptions::joint_map_file");
 }
 
-// The clip's joint indices behind each skeleton joint.
-std::array<std::vector<int>, kJointCount> resolveJointMap(const JointMap& map, const BvhClip& clip,
-                                                          const std::string& bvh_path) {
-  std::array<std::vector<int>, kJointCount> indices;
-  for (int joint = 0; joint < kJointCount; ++joint) {
-    for (const JointMap::Source& source : map.sources[joint]) {
-      const int index = clip.jointIndex(source.bvh_joint);
-      if (index < 0) {
-        throw BvhError(map.origin, source.line,
-                       "BVH joint " + quoted(source.bvh_joint) + " (for " +
-                           quoted(core::jointName(joint)) + ") is not in " + bvh_path);
-      }
-      indices[joint].push_back(index);
-    }
+// The map over the clip's joints (and End Sites), in clip.joints' order.
+core::JointMap resolveJointMap(const JointMapSpec& spec, const BvhClip& clip,
+                               const std::string& bvh_path) {
+  std::vector<std::string> names;
+  for (const BvhJoint& joint : clip.joints) names.push_back(joint.name);
+  try {
+    return skeleton_fusion::resolveJointMap(spec, names, bvh_path);
+  } catch (const JointMapError& error) {
+    throw BvhError(error.file(), error.line(), error.cause());
   }
-  return indices;
 }
 
 // Both arms straight, horizontal and pointing away from each other within about 20 degrees.
@@ -660,11 +614,12 @@ Motion loadBvh(const std::string& path, const BvhLoadOptions& options) {
                    ": check the unit scale and how the position channels are read");
     }
   }
-  const JointMap map = options.joint_map_file.empty()
-                           ? builtInJointMap(clip, path)
-                           : parseJointMap(readWholeFile(options.joint_map_file, "joint map file"),
-                                           options.joint_map_file);
-  const std::array<std::vector<int>, kJointCount> sources = resolveJointMap(map, clip, path);
+  const JointMapSpec spec =
+      options.joint_map_file.empty()
+          ? builtInJointMap(clip, path)
+          : parseJointMap(readWholeFile(options.joint_map_file, "joint map file"),
+                          options.joint_map_file);
+  const core::JointMap map = resolveJointMap(spec, clip, path);
 
   Motion motion;
   motion.name = motionName(path);
@@ -672,14 +627,11 @@ Motion loadBvh(const std::string& path, const BvhLoadOptions& options) {
   motion.frames.reserve(clip.frame_count);
   for (int frame = 0; frame < clip.frame_count; ++frame) {
     const std::vector<Eigen::Vector3d> bvh_positions = bvhJointPositions(clip, frame, positions);
-    core::Skeleton skeleton;
+    core::Skeleton skeleton = core::applyJointMap(map, bvh_positions);
     for (int joint = 0; joint < kJointCount; ++joint) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (const int index : sources[joint]) sum += bvh_positions[index];
-      const Eigen::Vector3d bvh = sum / double(sources[joint].size());
+      const Eigen::Vector3d bvh = skeleton.positions[joint];
       // BVH is Y up; the world is z up, x forward, y left: a rotation of +90 deg about x.
       skeleton.positions[joint] = options.unit_scale * Eigen::Vector3d(bvh.x(), -bvh.z(), bvh.y());
-      skeleton.confidences[joint] = 1.0;
     }
     motion.frames.push_back(skeleton);
   }

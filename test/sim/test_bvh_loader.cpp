@@ -16,6 +16,7 @@
 #include "skeleton_fusion/sim/bvh_loader.h"
 #include "skeleton_fusion/sim/motion_source.h"
 #include "skeleton_fusion/sim/simulation_spec.h"
+#include "temp_dir.h"
 
 using namespace skeleton_fusion;
 using namespace skeleton_fusion::sim;
@@ -70,28 +71,7 @@ bool startsWithTPose(const fs::path& path) { return path.stem() == "01_01"; }
 // The config/ folder of this package, found from this source file's path.
 fs::path configDirectory() { return fs::path(SKELETON_FUSION_SOURCE_DIR "/config"); }
 
-// A fresh directory for hand-written files, removed with the object.
-class TempDir {
- public:
-  TempDir() {
-    const std::string name =
-        "skeleton_fusion_bvh_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++);
-    path_ = fs::temp_directory_path() / name;
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path path = path_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
+using skeleton_fusion::test::TempDir;
 
 // One root with a translation and ZXY rotation, one child joint with ZXY rotation, an End Site.
 // Line numbers matter to the error tests: the motion lines are lines 19 and 20.
