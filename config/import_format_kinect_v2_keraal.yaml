@@ -39,6 +39,13 @@ columns:
   y: 1
   z: 2
   confidence: none # KERAAL's files carry no tracking state
+# confidence_values: a confidence column's values -> confidences 0..1, for tracking states; a
+#   value not in the table makes the row bad. Default: none (the column is the confidence,
+#   clamped to 0..1). For Kinect v2 TrackingState (NotTracked, Inferred, Tracked) write
+#   {0: 0.0, 1: 0.5, 2: 1.0} (inferred as NiTE's 0.5). KERAAL's files have no such column.
+# confidence_values: {0: 0.0, 1: 0.5, 2: 1.0}
+# untracked_cells: cells meaning "not seen" (the joint gets confidence 0), e.g. ["", NaN];
+#   any other cell that is not a finite number makes the row bad. Default: none.
 # untracked_when_zero: a joint whose x, y and z are all 0 is not tracked (confidence 0), as the
 #   Kinect SDK writes it. Default true.
 untracked_when_zero: true

@@ -30,6 +30,11 @@ frame: mocap         # its frame_id (import_skeletons --frame overrides)
 # mean of the targets around it, a few centimetres off the anatomical point (expect that much
 # floor in any error against them). confidence: min: a joint is given only when all its targets
 # are tracked (one target alone would sit mid-segment).
+# Measured (a rigid fit of the Kinect's joints to these, rows matched by index, CTK/ELK/RTK):
+# 89/123/119 mm mean residual with config/joint_map_kinect_v2.yaml; the hand and foot targets
+# sit on the back of the hand and the instep, nearer Kinect's HandLeft and FootLeft than its
+# wrist and ankle, and the shoulder targets' middle nearer Kinect's Neck than SpineShoulder (with
+# those three: 73/122/99 mm). The Kinect map keeps NiTE's wrist, ankle and shoulder line.
 # Joints no target can give have []: they are written with confidence 0, and the evaluation
 # (src/eval: accuracy_metrics.cpp, truth_track.cpp) skips truth joints of confidence 0: they are
 # neither scored nor counted as missed, so left_hip and right_hip are not evaluated at all.

@@ -262,7 +262,6 @@ Recording parseRecording(const ImportFormat& format, const std::string& text,
 
   // The rows.
   std::vector<ParsedRow> rows;
-  std::vector<double> positions_buffer;
   std::vector<Eigen::Vector3d> positions(map.source_joints.size());
   std::vector<double> confidences(map.source_joints.size());
   const auto untracked = [&](std::string_view cell) {
