@@ -101,7 +101,11 @@ target_link_libraries(skeleton_fusion_sim skeleton_fusion_core ${YAML_CPP_LIBRAR
 # --- Evaluation core: ROS-free. Accuracy against ground truth, the paper's Figure 4 and more. -
 add_library(skeleton_fusion_eval
   src/eval/truth_track.cpp
+  src/eval/percentile.cpp
+  src/eval/steadiness_metrics.cpp
   src/eval/accuracy_metrics.cpp
+  src/eval/rigid_alignment.cpp
+  src/eval/truth_free_figures.cpp
   src/eval/scored_frame.cpp
   src/eval/common_joints.cpp
   src/eval/labelling_recovery.cpp
@@ -257,7 +261,7 @@ if(CATKIN_ENABLE_TESTING)
   # Evaluation core unit tests: hand-made sequences with known answers.
   foreach(eval_test test_truth_track test_accuracy_metrics test_best_sensor test_latency_search
       test_evaluation_report test_evaluation_session test_common_joints test_labelling_recovery
-      test_tracking_metrics)
+      test_tracking_metrics test_rigid_alignment test_truth_free_figures)
     catkin_add_gtest(${eval_test} test/eval/${eval_test}.cpp)
     target_link_libraries(${eval_test} skeleton_fusion_eval skeleton_fusion_test_support gtest_main)
   endforeach()

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 namespace skeleton_fusion::eval {
 
 namespace {
@@ -147,6 +149,66 @@ std::string jsonPeople(const std::vector<PersonReport>& people) {
             ", \"tracking\": " + jsonPersonTracking(person.tracking) + "}";
   }
   return json + "]";
+}
+
+// "head-neck": a bone by its two joints' names.
+std::string boneName(size_t bone) {
+  const auto& ends = core::skeletonBones()[bone];
+  return core::jointName(ends[0]) + "-" + core::jointName(ends[1]);
+}
+
+std::string jsonTruthFree(const TruthFreeFigures& figures) {
+  const SteadinessFigures& steadiness = figures.steadiness;
+  std::string json = "{\"frames\": " + std::to_string(figures.frames) +
+                     ", \"skeleton_frames\": " + std::to_string(figures.skeleton_frames) +
+                     ", \"jitter\": " + jsonNumber(steadiness.jitter) +
+                     ", \"jitter_samples\": " + std::to_string(steadiness.jitter_samples) +
+                     ", \"bone_std_mm\": " +
+                     jsonNumber(steadiness.mean_bone_std * kMillimetresPerMetre) + ", \"bones\": {";
+  for (size_t bone = 0; bone < steadiness.bone_std.size(); ++bone) {
+    if (bone > 0) json += ", ";
+    json += jsonString(boneName(bone)) +
+            ": {\"mean_mm\": " + jsonNumber(steadiness.bone_mean[bone] * kMillimetresPerMetre) +
+            ", \"std_mm\": " + jsonNumber(steadiness.bone_std[bone] * kMillimetresPerMetre) +
+            ", \"count\": " + std::to_string(steadiness.bone_count[bone]) + "}";
+  }
+  json += "}, \"to_sensors\": {";
+  for (size_t sensor = 0; sensor < figures.to_sensors.size(); ++sensor) {
+    const SensorDistance& distance = figures.to_sensors[sensor];
+    if (sensor > 0) json += ", ";
+    json += jsonString(distance.sensor) +
+            ": {\"median_mm\": " + jsonNumber(distance.median * kMillimetresPerMetre) +
+            ", \"count\": " + std::to_string(distance.count) + "}";
+  }
+  return json + "}}";
+}
+
+std::string jsonVector(const Eigen::Vector3d& vector, double scale) {
+  return "[" + jsonNumber(scale * vector.x()) + ", " + jsonNumber(scale * vector.y()) + ", " +
+         jsonNumber(scale * vector.z()) + "]";
+}
+
+std::string jsonAlignment(const std::optional<AlignmentReport>& report) {
+  if (!report) return "null";
+  const RigidFit& fit = report->alignment.fit;
+  const Eigen::Quaterniond rotation(fit.transform.rotation());
+  constexpr double kDegreesPerRadian = 180.0 / M_PI;
+  return "{\"reference_row\": " + jsonString(report->reference_row) +
+         ", \"frames\": " + std::to_string(report->frames) +
+         ", \"rounds\": " + std::to_string(report->rounds) +
+         ", \"mirrored\": " + (report->alignment.mirrored ? "true" : "false") +
+         ", \"rotation_xyzw\": [" + jsonNumber(rotation.x()) + ", " + jsonNumber(rotation.y()) +
+         ", " + jsonNumber(rotation.z()) + ", " + jsonNumber(rotation.w()) + "]" +
+         ", \"rpy_deg\": " + jsonVector(rollPitchYaw(fit.transform.rotation()), kDegreesPerRadian) +
+         ", \"translation_m\": " + jsonVector(fit.transform.translation(), 1.0) +
+         ", \"rms_mm\": " + jsonNumber(fit.rms * kMillimetresPerMetre) +
+         ", \"median_mm\": " + jsonNumber(fit.median * kMillimetresPerMetre) +
+         ", \"rms_as_is_mm\": " + jsonNumber(report->alignment.rms_as_is * kMillimetresPerMetre) +
+         ", \"rms_mirrored_mm\": " +
+         jsonNumber(report->alignment.rms_mirrored * kMillimetresPerMetre) +
+         ", \"pairs_used\": " + std::to_string(fit.pairs_used) +
+         ", \"pairs_total\": " + std::to_string(fit.pairs_total) +
+         ", \"fits\": " + std::to_string(fit.iterations) + "}";
 }
 
 std::string csvField(const std::string& text) {
@@ -367,6 +429,76 @@ std::string trackingTable(const std::vector<ReportRow>& rows) {
   return table.text();
 }
 
+std::string truthFreeTable(const std::vector<ReportRow>& rows, bool per_bone) {
+  std::vector<std::string> sensors;
+  for (const ReportRow& row : rows) {
+    if (!row.truth_free) continue;
+    for (const SensorDistance& distance : row.truth_free->to_sensors) {
+      if (std::find(sensors.begin(), sensors.end(), distance.sensor) == sensors.end()) {
+        sensors.push_back(distance.sensor);
+      }
+    }
+  }
+  std::vector<std::string> headers = {"frames", "with_skeleton", "jitter_m/s2", "bone_std_mm"};
+  for (const std::string& sensor : sensors) headers.push_back("to_" + printableName(sensor) + "_mm");
+  AlignedTable table(headers);
+  std::vector<std::string> bone_headers;
+  for (size_t bone = 0; bone < core::skeletonBones().size(); ++bone) {
+    bone_headers.push_back(boneName(bone));
+  }
+  AlignedTable bones(bone_headers);
+  bool any = false;
+  for (const ReportRow& row : rows) {
+    if (!row.truth_free) continue;
+    any = true;
+    const TruthFreeFigures& figures = *row.truth_free;
+    std::vector<std::string> cells;
+    const auto width = [&table, &cells]() { return table.width(cells.size()); };
+    cells.push_back(tableCell(std::to_string(figures.frames), width()));
+    cells.push_back(tableCell(std::to_string(figures.skeleton_frames), width()));
+    cells.push_back(tableCell(figures.steadiness.jitter, width(), 2));
+    cells.push_back(tableCell(figures.steadiness.mean_bone_std * kMillimetresPerMetre, width()));
+    for (const std::string& sensor : sensors) {
+      double median = std::numeric_limits<double>::quiet_NaN();
+      for (const SensorDistance& distance : figures.to_sensors) {
+        if (distance.sensor == sensor) median = distance.median;
+      }
+      cells.push_back(tableCell(median * kMillimetresPerMetre, width()));
+    }
+    table.add(printableName(row.name), cells);
+    std::vector<std::string> bone_cells;
+    for (size_t bone = 0; bone < figures.steadiness.bone_std.size(); ++bone) {
+      bone_cells.push_back(tableCell(figures.steadiness.bone_std[bone] * kMillimetresPerMetre,
+                                     bones.width(bone_cells.size())));
+    }
+    bones.add(printableName(row.name), bone_cells);
+  }
+  if (!any) return "";
+  return table.text() + (per_bone ? "\nbone-length std per bone (mm)\n" + bones.text() : "");
+}
+
+std::string alignmentText(const AlignmentReport& report) {
+  const RigidFit& fit = report.alignment.fit;
+  const Eigen::Quaterniond rotation(fit.transform.rotation());
+  const Eigen::Vector3d rpy = rollPitchYaw(fit.transform.rotation()) * 180.0 / M_PI;
+  const Eigen::Vector3d& t = fit.transform.translation();
+  std::ostringstream text = classicStream();
+  text << std::fixed << std::setprecision(4) << "rigid alignment (truth frame -> world) fitted on "
+       << printableName(report.reference_row) << " (" << report.frames << " frames, "
+       << report.rounds << (report.rounds == 1 ? " fit" : " fits alternating with the latency search")
+       << "):\n  rotation q (w x y z) = (" << rotation.w() << ", " << rotation.x() << ", "
+       << rotation.y() << ", " << rotation.z() << std::setprecision(2) << "), rpy = (" << rpy.x()
+       << ", " << rpy.y() << ", " << rpy.z() << ") deg, translation = (" << std::setprecision(4)
+       << t.x() << ", " << t.y() << ", " << t.z() << ") m\n  labelling "
+       << (report.alignment.mirrored ? "mirrored (the truth's left and right exchanged)" : "as is")
+       << std::setprecision(1) << " (residual RMS as is " << report.alignment.rms_as_is * 1e3
+       << " mm, mirrored " << report.alignment.rms_mirrored * 1e3 << " mm); residual RMS "
+       << fit.rms * 1e3 << " mm, median " << fit.median * 1e3 << " mm, " << fit.pairs_used << " of "
+       << fit.pairs_total << " joint pairs kept after outlier rejection (" << fit.iterations
+       << (fit.iterations == 1 ? " fit)\n" : " fits)\n");
+  return text.str();
+}
+
 std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames) {
   std::string json = "{\"rows\": [";
   for (size_t index = 0; index < rows.size(); ++index) {
@@ -383,11 +515,31 @@ std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, lon
     json += ", \"labelling\": " + jsonLabelling(rows[index].labelling);
     if (rows[index].tracking) json += ", \"tracking\": " + jsonTracking(*rows[index].tracking);
     if (!rows[index].people.empty()) json += ", \"people\": " + jsonPeople(rows[index].people);
+    if (rows[index].truth_free) json += ", \"truth_free\": " + jsonTruthFree(*rows[index].truth_free);
     json += "}";
   }
   json += "], \"latency_s\": " + jsonNumber(latency_s);
   json += ", \"frames\": " + std::to_string(frames) + "}";
   return json;
+}
+
+std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames,
+                       bool truth, const std::optional<AlignmentReport>& alignment) {
+  std::string json;
+  if (truth) {
+    json = reportJson(rows, latency_s, frames);
+    json.pop_back();  // the closing brace
+  } else {
+    json = "{\"rows\": [";
+    for (size_t index = 0; index < rows.size(); ++index) {
+      if (index > 0) json += ", ";
+      json += "{\"name\": " + jsonString(rows[index].name) + ", \"truth_free\": " +
+              (rows[index].truth_free ? jsonTruthFree(*rows[index].truth_free) : "null") + "}";
+    }
+    json += "], \"latency_s\": " + jsonNumber(latency_s) + ", \"frames\": " + std::to_string(frames);
+  }
+  return json + ", \"truth\": " + (truth ? "true" : "false") +
+         ", \"alignment\": " + jsonAlignment(alignment) + "}";
 }
 
 std::string reportCsv(const std::vector<ReportRow>& rows) {

@@ -321,6 +321,133 @@ ReportRow EvaluationSession::row(const std::string& name, const StreamScore& sco
 }
 
 EvaluationResult EvaluationSession::result() const {
+  if (coverage_.empty()) return truthFreeResult();
+  if (options_.alignment.rigid) return alignedResult();
+  return scoredResult();
+}
+
+TruthFreeFigures EvaluationSession::truthFreeOf(const Stream& stream) const {
+  std::vector<std::vector<StreamFrame>> sorted_sensors;  // only when out of order
+  std::vector<NamedStream> sensors;
+  if (!stream.is_sensor) {
+    for (const Stream& other : streams_) {
+      if (!other.is_sensor) continue;
+      const auto earlier = [](const StreamFrame& a, const StreamFrame& b) { return a.stamp < b.stamp; };
+      if (std::is_sorted(other.estimates.begin(), other.estimates.end(), earlier)) {
+        sensors.push_back({other.name, &other.estimates});
+        continue;
+      }
+      sorted_sensors.reserve(streams_.size());  // no reallocation: the pointers stay valid
+      sorted_sensors.push_back(other.estimates);
+      std::stable_sort(sorted_sensors.back().begin(), sorted_sensors.back().end(), earlier);
+      sensors.push_back({other.name, &sorted_sensors.back()});
+    }
+  }
+  return truthFreeFigures(stream.estimates, sensors, options_.sensor_sync_window,
+                          options_.accuracy.max_jitter_gap);
+}
+
+EvaluationResult EvaluationSession::truthFreeResult() const {
+  EvaluationResult result;
+  result.truth = false;
+  for (const Stream& stream : streams_) {
+    ReportRow row;
+    row.name = stream.name;
+    row.summary = pooledSummary({});
+    row.truth_free = truthFreeOf(stream);
+    result.frames = std::max(result.frames, row.truth_free->frames);
+    result.rows.push_back(std::move(row));
+  }
+  return result;
+}
+
+const EvaluationSession::Stream& EvaluationSession::alignmentReference() const {
+  const std::string& wanted = options_.alignment.reference_row;
+  std::string names;
+  for (const Stream& stream : streams_) {
+    if (!wanted.empty() && stream.name == wanted) return stream;
+    names += (names.empty() ? "" : ", ") + stream.name;
+  }
+  if (!wanted.empty()) {
+    throw std::invalid_argument("rigid alignment: no row " + wanted + " to fit on (the rows: " +
+                                (names.empty() ? std::string("none") : names) + ")");
+  }
+  for (const Stream& stream : streams_) {
+    if (stream.is_sensor) return stream;
+  }
+  if (streams_.empty()) throw std::invalid_argument("rigid alignment: no estimates to fit on");
+  return streams_.front();
+}
+
+std::vector<SkeletonPair> EvaluationSession::alignmentPairs(const Stream& reference,
+                                                            double latency) const {
+  const TruthTrack& truth = truth_.begin()->second;
+  std::vector<SkeletonPair> pairs;
+  for (const Estimate& estimate : reference.estimates) {
+    if (estimate.skeletons.size() != 1) continue;
+    std::optional<core::Skeleton> shown = truth.at(estimate.stamp - latency);
+    if (!shown) continue;
+    pairs.push_back({std::move(*shown), estimate.skeletons.front().skeleton});
+  }
+  return pairs;
+}
+
+EvaluationSession EvaluationSession::alignedCopy(const SkeletonAlignment& alignment) const {
+  EvaluationSession aligned = *this;
+  aligned.options_.alignment.rigid = false;
+  for (auto& entry : aligned.truth_) {
+    entry.second.transformSamples(
+        [&alignment](const core::Skeleton& truth) { return alignedTruth(truth, alignment); });
+  }
+  return aligned;
+}
+
+EvaluationResult EvaluationSession::alignedResult() const {
+  const AlignmentOptions& options = options_.alignment;
+  if (truth_.size() != 1) {
+    std::string ids;
+    for (const auto& entry : truth_) ids += (ids.empty() ? "" : ", ") + std::to_string(entry.first);
+    throw std::invalid_argument("rigid alignment needs one person in the truth; it has " +
+                                std::to_string(truth_.size()) + " (ids " + ids + ")");
+  }
+  if (options.max_rounds < 1) {
+    throw std::invalid_argument("rigid alignment: max_rounds " +
+                                std::to_string(options.max_rounds) + " must be at least 1");
+  }
+  const Stream& reference = alignmentReference();
+  AlignmentReport report;
+  report.reference_row = reference.name;
+  double latency = options_.fixed_latency.value_or(0.0);
+  bool estimated = false;
+  for (;;) {
+    const std::vector<SkeletonPair> pairs = alignmentPairs(reference, latency);
+    try {
+      report.alignment = alignSkeletons(pairs, options.fit);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("rigid alignment on row " + reference.name + " (" +
+                                  std::to_string(pairs.size()) + " frames paired with the truth): " +
+                                  error.what());
+    }
+    report.frames = static_cast<long>(pairs.size());
+    ++report.rounds;
+    if (options_.fixed_latency || report.rounds >= options.max_rounds) break;
+    bool found = false;
+    const double next = alignedCopy(report.alignment).latency(&found);
+    if (!found) break;
+    estimated = true;
+    const bool converged = std::abs(next - latency) < options.latency_tolerance;
+    latency = next;
+    if (converged) break;
+  }
+  EvaluationSession aligned = alignedCopy(report.alignment);
+  aligned.options_.fixed_latency = latency;
+  EvaluationResult result = aligned.scoredResult();
+  result.latency_estimated = estimated;
+  result.alignment = std::move(report);
+  return result;
+}
+
+EvaluationResult EvaluationSession::scoredResult() const {
   EvaluationResult result;
   result.latency = latency(&result.latency_estimated);
   // Each row's scoring, in row order: sensors, best_sensor, the others.
@@ -384,6 +511,10 @@ EvaluationResult EvaluationSession::result() const {
       row.labelling = pooledRecovery(recoveries);
       for (size_t p = 0; p < row.people.size(); ++p) row.people[p].labelling = recoveries[p];
     }
+  }
+  for (ReportRow& row : result.rows) {
+    const auto found = stream_index_.find(row.name);
+    if (found != stream_index_.end()) row.truth_free = truthFreeOf(streams_[found->second]);
   }
   return result;
 }

@@ -37,6 +37,11 @@ void TruthTrack::clear() {
   samples_.clear();
 }
 
+void TruthTrack::transformSamples(
+    const std::function<core::Skeleton(const core::Skeleton&)>& change) {
+  for (core::Skeleton& sample : samples_) sample = change(sample);
+}
+
 double TruthTrack::startTime() const {
   return stamps_.empty() ? std::numeric_limits<double>::quiet_NaN() : stamps_.front();
 }

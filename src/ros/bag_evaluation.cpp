@@ -60,13 +60,25 @@ BagEvaluation evaluateBag(const BagEvaluationOptions& options,
   eval::EvaluationSession session(options.evaluation);
   rosbag::View view(bag);
   bool has_truth_topic = false;
+  std::string other_truth;  // a SkeletonArray topic that is no row: truth under another name
   for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
-    has_truth_topic = has_truth_topic ||
+    const bool is_truth =
         withoutLeadingSlash(connection->topic) == withoutLeadingSlash(options.truth_topic);
+    has_truth_topic = has_truth_topic || is_truth;
+    if (!is_truth && connection->datatype == "skeleton_fusion/SkeletonArray" &&
+        evaluationRowOf(connection->topic, options.truth_topic).first.empty()) {
+      other_truth = connection->topic;
+    }
   }
-  if (!has_truth_topic) {
+  if (!has_truth_topic && !other_truth.empty()) {
+    // Truth there under another name: a mistyped --truth, not a recording without MoCap.
     throw std::invalid_argument(options.bag + ": no ground truth topic " + options.truth_topic +
                                 "; " + topicsOf(bag));
+  }
+  evaluation.truth_topic_found = has_truth_topic;
+  if (!has_truth_topic && options.evaluation.alignment.rigid) {
+    throw std::invalid_argument(options.bag + ": --align rigid needs the ground truth, and there "
+                                "is no topic " + options.truth_topic + "; " + topicsOf(bag));
   }
   // Rows in a fixed order: sensors by name, the methods from the baseline up, the main output.
   std::vector<std::pair<std::string, bool>> rows;
@@ -99,6 +111,7 @@ BagEvaluation evaluateBag(const BagEvaluationOptions& options,
     const std::string& topic = message.getTopic();
     if (withoutLeadingSlash(topic) == withoutLeadingSlash(options.truth_topic)) {
       ++evaluation.truth_messages;
+      if (evaluation.truth_frame.empty()) evaluation.truth_frame = array->header.frame_id;
       session.addTruth(stamp, identifiedSkeletonsOf(*array, nullptr));
       continue;
     }
@@ -123,10 +136,14 @@ BagEvaluation evaluateBag(const BagEvaluationOptions& options,
     throw std::invalid_argument(options.bag + ": nothing to evaluate: no <sensor>/skeletons or "
                                 "/fusion/.../skeletons topic; " + topicsOf(bag));
   }
-  evaluation.result = session.result();
+  try {
+    evaluation.result = session.result();
+  } catch (const std::invalid_argument& error) {  // the alignment's: which bag, too
+    throw std::invalid_argument(options.bag + ": " + error.what());
+  }
   long scored = 0;
   for (const eval::ReportRow& row : evaluation.result.rows) scored += row.summary.frames;
-  if (scored == 0) {
+  if (scored == 0 && evaluation.result.truth) {
     // Estimates, but none at an instant the truth covers (or none with a transform).
     std::string why = "none of the " + std::to_string(evaluation.estimate_messages) +
                       " estimates lies within the ground truth (" +

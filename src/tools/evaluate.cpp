@@ -2,11 +2,16 @@
 // ros/bag_evaluation.h for the rows), as a table on stdout, JSON, CSV and a Figure-4 plot.
 //   rosrun skeleton_fusion evaluate --bag FUSED.bag [--truth /mocap/skeletons] [--json OUT.json]
 //        [--csv OUT.csv] [--plot OUT.png] [--latency auto|S] [--latency-range S]
-//        [--world-frame world] [--match-gate 0.5]
+//        [--world-frame world] [--match-gate 0.5] [--align none|rigid] [--align-row ROW]
+//        [--align-outlier-factor 3]
 // `--name VALUE` or `--name=VALUE`; --help lists every option with its default and bounds
 // (|latency| <= 2 s, 0 < latency range <= 2 s, 0 < match gate <= 5 m). Below the accuracy
 // table, the tracking table (identity switches, MOTA, IDF1...; eval/tracking_metrics.h). A bad command line exits 2 with one line on
 // stderr; a failure 1, e.g. a bag with nothing to evaluate (the message lists its topics).
+// --align rigid fits the truth's frame to the world first (eval/evaluation_session.h) and prints
+// the transform above the table. A bag without the truth topic gets the truth-free figures
+// (jitter, bone-length std, distance to each sensor) instead of the accuracy table.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -43,6 +48,7 @@ int main(int argc, char** argv) {
   skeleton_fusion::BagEvaluationOptions options;
   std::string json_path, csv_path, plot_path, latency = "auto";
   double latency_range = 0.25;
+  std::string align = "none";
   tools::CommandLine command_line(
       "evaluate", "--bag FUSED.bag [options]",
       "The accuracy of every estimate in a bag against its ground truth: a row per <sensor>/skeletons\n"
@@ -66,7 +72,24 @@ int main(int argc, char** argv) {
                       tools::Bounds::aboveZero(kMaxMatchGate, "m"),
                       "a skeleton farther than M (MPJPE over common joints) from a person is not "
                       "theirs (a false positive, the person missed)");
+  command_line.choice("align", &align, "MODE", {"none", "rigid"},
+                      "rigid: the truth's frame is not calibrated to the world; fit one rigid "
+                      "transform (both left/right labellings tried) on a reference row's joints "
+                      "and move the truth by it before scoring");
+  command_line.text("align-row", &options.evaluation.alignment.reference_row, "ROW",
+                    "the row --align rigid fits on (a sensor, fusion or a method)",
+                    "the first sensor row");
+  command_line.number("align-outlier-factor", &options.evaluation.alignment.fit.outlier_factor,
+                      "K", tools::Bounds::aboveZero(100.0, ""),
+                      "--align rigid leaves out joint pairs farther than K times the median "
+                      "residual (K > 1)");
   if (const auto status = command_line.parse(argc, argv)) return *status;
+  options.evaluation.alignment.rigid = align == "rigid";
+  if (!(options.evaluation.alignment.fit.outlier_factor > 1.0)) {
+    std::cerr << "evaluate: --align-outlier-factor "
+              << options.evaluation.alignment.fit.outlier_factor << " must be above 1\n";
+    return tools::kUsageError;
+  }
   if (latency != "auto") {
     double fixed = 0.0;
     if (!command_line.toNumber("latency", latency, kLatencyBounds, &fixed)) {
@@ -82,20 +105,45 @@ int main(int argc, char** argv) {
     const skeleton_fusion::BagEvaluation evaluation = skeleton_fusion::evaluateBag(
         options, [&progress](long done, long total) { progress.update(done, total); });
     const auto& result = evaluation.result;
-    std::printf("%s: %ld frames, latency %.1f ms (%s), %ld truth messages\n", options.bag.c_str(),
-                result.frames, 1e3 * result.latency, result.latency_estimated ? "estimated" : "fixed",
-                evaluation.truth_messages);
+    if (!result.truth) {
+      std::printf("%s: %ld frames, no ground truth (no topic %s): truth-free figures only\n",
+                  options.bag.c_str(), result.frames, options.truth_topic.c_str());
+    } else {
+      std::printf("%s: %ld frames, latency %.1f ms (%s), %ld truth messages\n", options.bag.c_str(),
+                  result.frames, 1e3 * result.latency,
+                  result.latency_estimated ? "estimated" : "fixed", evaluation.truth_messages);
+    }
     if (evaluation.no_transform > 0) {
       std::printf("  %ld sensor skeletons had no transform to %s and were left out\n",
                   evaluation.no_transform, options.world_frame.c_str());
     }
-    std::printf("%s", skeleton_fusion::eval::reportTable(result.rows).c_str());
-    const std::string tracking = skeleton_fusion::eval::trackingTable(result.rows);
-    if (!tracking.empty()) std::printf("\ntracking (gate %.2f m)\n%s", options.evaluation.match_gate,
-                                       tracking.c_str());
-    const std::string json =
-        skeleton_fusion::eval::reportJson(result.rows, result.latency, result.frames);
+    if (result.alignment) {
+      std::printf("%s", skeleton_fusion::eval::alignmentText(*result.alignment).c_str());
+    } else if (result.truth && !evaluation.truth_frame.empty() &&
+               evaluation.truth_frame != options.world_frame) {
+      std::printf("  the truth is in frame %s, taken as %s as it is (--align rigid fits the "
+                  "transform between them)\n",
+                  evaluation.truth_frame.c_str(), options.world_frame.c_str());
+    }
+    if (result.truth) {
+      std::printf("%s", skeleton_fusion::eval::reportTable(result.rows).c_str());
+      const std::string tracking = skeleton_fusion::eval::trackingTable(result.rows);
+      if (!tracking.empty()) std::printf("\ntracking (gate %.2f m)\n%s", options.evaluation.match_gate,
+                                         tracking.c_str());
+      std::printf("\ntruth-free figures (every frame of each row)\n%s",
+                  skeleton_fusion::eval::truthFreeTable(result.rows, false).c_str());
+    } else {
+      std::printf("%s", skeleton_fusion::eval::truthFreeTable(result.rows, true).c_str());
+    }
+    const std::string json = skeleton_fusion::eval::reportJson(
+        result.rows, result.truth ? result.latency : std::nan(""), result.frames, result.truth,
+        result.alignment);
     if (!json_path.empty() && !writeFile(json_path, json)) return 1;
+    if (!result.truth && (!csv_path.empty() || !plot_path.empty())) {
+      std::cerr << "evaluate: no ground truth: --csv and --plot, which hold accuracy figures, "
+                   "are not written (--json has the truth-free figures)\n";
+      return 0;
+    }
     if (!csv_path.empty() && !writeFile(csv_path, skeleton_fusion::eval::reportCsv(result.rows))) {
       return 1;
     }

@@ -301,3 +301,206 @@ TEST(BagEvaluation, TwoPeopleAreMatchedPerFrameAndTheIdentitySwitchIsCounted) {
   EXPECT_TRUE(contains(json, "\"id_switches\": 1, \"fragmentations\": 0, \"tracks\": 3")) << json;
   EXPECT_TRUE(contains(json, "\"people\": [{\"person\": 1, ")) << json;
 }
+
+namespace {
+
+// The fused bag rewritten: the truth moved by `mocap_from_world` into a frame "mocap" that TF
+// does not know (an uncalibrated MoCap system), its left and right exchanged when `mirror`;
+// without the truth when `drop_truth` (a recording without MoCap). Everything else as it is.
+std::string rewrittenBag(const std::string& name, const Eigen::Isometry3d& mocap_from_world,
+                         bool mirror, bool drop_truth = false) {
+  const std::string path = testing::TempDir() + name;
+  rosbag::Bag input(fusedBag(), rosbag::bagmode::Read);
+  rosbag::Bag output(path, rosbag::bagmode::Write);
+  for (const rosbag::MessageInstance& message : rosbag::View(input)) {
+    if (message.getTopic() != "/mocap/skeletons") {
+      output.write(message.getTopic(), message.getTime(), message, message.getConnectionHeader());
+      continue;
+    }
+    if (drop_truth) continue;
+    sf::SkeletonArray truth = *message.instantiate<sf::SkeletonArray>();
+    truth.header.frame_id = "mocap";
+    for (sf::Skeleton& skeleton : truth.skeletons) {
+      sf::core::Skeleton moved = sf::core::transformed(sf::fromMsg(skeleton), mocap_from_world);
+      if (mirror) moved = sf::core::mirrored(moved);
+      skeleton = sf::toMsg(moved, skeleton.user_id);
+    }
+    output.write(message.getTopic(), message.getTime(), truth);
+  }
+  return path;
+}
+
+// A MoCap frame turned 35 degrees about z and 5 about x, 2.4 m along x and 0.8 m up from the world.
+Eigen::Isometry3d mocapFromWorld() {
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.linear() = (Eigen::AngleAxisd(35.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(5.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()))
+                           .toRotationMatrix();
+  transform.translation() = Eigen::Vector3d(2.4, -0.3, 0.8);
+  return transform;
+}
+
+double rotationError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {  // rad
+  return Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
+}
+
+void expectSameFigures(const sf::eval::EvaluationResult& aligned,
+                       const sf::eval::EvaluationResult& calibrated, double mpjpe_tolerance) {
+  ASSERT_EQ(aligned.rows.size(), calibrated.rows.size());
+  for (size_t index = 0; index < aligned.rows.size(); ++index) {
+    const sf::eval::AccuracyFigures& a = aligned.rows[index].summary.overall;
+    const sf::eval::AccuracyFigures& c = calibrated.rows[index].summary.overall;
+    const std::string& name = calibrated.rows[index].name;
+    EXPECT_EQ(aligned.rows[index].name, name);
+    std::printf("%-12s MPJPE %.2f mm calibrated, %.2f mm aligned\n", name.c_str(), 1e3 * c.mpjpe,
+                1e3 * a.mpjpe);
+    EXPECT_NEAR(a.mpjpe, c.mpjpe, mpjpe_tolerance) << name;
+    EXPECT_NEAR(a.within[1], c.within[1], 0.02) << name;
+    EXPECT_EQ(a.count, c.count) << name;
+    EXPECT_NEAR(a.swaps, c.swaps, 0.1 * c.swaps + 5) << name;
+  }
+}
+
+}  // namespace
+
+TEST(BagEvaluation, RigidAlignmentOfAnUncalibratedMocapFrameGivesTheCalibratedFigures) {
+  sf::BagEvaluationOptions options;
+  options.bag = fusedBag();
+  options.evaluation.fixed_latency = 0.0;
+  const sf::eval::EvaluationResult calibrated = sf::evaluateBag(options).result;
+
+  options.bag = rewrittenBag("bag_evaluation_mocap_frame.bag", mocapFromWorld(), false);
+  const sf::BagEvaluation unaligned = sf::evaluateBag(options);
+  EXPECT_EQ(unaligned.truth_frame, "mocap");
+  EXPECT_GT(row(unaligned.result, "fusion").summary.overall.mpjpe, 1.0);  // metres off, as is
+
+  options.evaluation.alignment.rigid = true;
+  const sf::eval::EvaluationResult aligned = sf::evaluateBag(options).result;
+  ASSERT_TRUE(aligned.alignment.has_value());
+  const sf::eval::AlignmentReport& report = *aligned.alignment;
+  EXPECT_EQ(report.reference_row, "xtion1");  // the first sensor row
+  EXPECT_FALSE(report.alignment.mirrored);
+  EXPECT_EQ(report.rounds, 1);  // the latency is fixed
+  EXPECT_GT(report.frames, 200);
+  const Eigen::Isometry3d world_from_mocap = mocapFromWorld().inverse();
+  const Eigen::Isometry3d& fitted = report.alignment.fit.transform;
+  std::printf("fitted on xtion1: %.3f deg and %.1f mm from the true transform, residual RMS "
+              "%.1f mm, %ld of %ld pairs\n",
+              rotationError(fitted, world_from_mocap) * 180.0 / M_PI,
+              1e3 * (fitted.translation() - world_from_mocap.translation()).norm(),
+              1e3 * report.alignment.fit.rms, report.alignment.fit.pairs_used,
+              report.alignment.fit.pairs_total);
+  EXPECT_LT(rotationError(fitted, world_from_mocap), 0.5 * M_PI / 180.0);
+  EXPECT_LT((fitted.translation() - world_from_mocap.translation()).norm(), 0.02);
+  EXPECT_LT(report.alignment.rms_as_is, report.alignment.rms_mirrored);
+  expectSameFigures(aligned, calibrated, 0.002);
+
+  // The report says it, in the table's header text and in the JSON.
+  const std::string text = sf::eval::alignmentText(report);
+  EXPECT_TRUE(contains(text, "fitted on xtion1")) << text;
+  EXPECT_TRUE(contains(text, "labelling as is")) << text;
+  const std::string json = sf::eval::reportJson(aligned.rows, aligned.latency, aligned.frames,
+                                                aligned.truth, aligned.alignment);
+  for (const char* part : {"\"truth\": true, \"alignment\": {\"reference_row\": \"xtion1\", ",
+                           "\"mirrored\": false, \"rotation_xyzw\": [", "\"rpy_deg\": [",
+                           "\"translation_m\": [", "\"rms_mm\": ", "\"pairs_used\": "}) {
+    EXPECT_TRUE(contains(json, part)) << part;
+  }
+}
+
+TEST(BagEvaluation, RigidAlignmentFindsAMirroredTruthAndTheLatencyWithIt) {
+  sf::BagEvaluationOptions options;
+  options.bag = fusedBag();
+  options.evaluation.fixed_latency = 0.0;
+  const sf::eval::EvaluationResult calibrated = sf::evaluateBag(options).result;
+
+  options.bag = rewrittenBag("bag_evaluation_mocap_mirrored.bag", mocapFromWorld(), true);
+  options.evaluation.fixed_latency.reset();
+  options.evaluation.latency_search.min_latency = -0.2;
+  options.evaluation.latency_search.max_latency = 0.2;
+  options.evaluation.alignment.rigid = true;
+  options.evaluation.alignment.reference_row = "xtion2";
+  const sf::eval::EvaluationResult aligned = sf::evaluateBag(options).result;
+  ASSERT_TRUE(aligned.alignment.has_value());
+  EXPECT_EQ(aligned.alignment->reference_row, "xtion2");
+  EXPECT_TRUE(aligned.alignment->alignment.mirrored);
+  EXPECT_TRUE(aligned.latency_estimated);
+  EXPECT_NEAR(aligned.latency, 0.0, 0.01);
+  EXPECT_LE(aligned.alignment->rounds, 5);  // fit at 0, search; refit until the latency settles
+  EXPECT_LT(rotationError(aligned.alignment->alignment.fit.transform, mocapFromWorld().inverse()),
+            0.5 * M_PI / 180.0);
+  expectSameFigures(aligned, calibrated, 0.003);
+}
+
+TEST(BagEvaluation, RigidAlignmentRefusesWhatItCannotFit) {
+  sf::BagEvaluationOptions options;
+  options.bag = rewrittenBag("bag_evaluation_mocap_frame_2.bag", mocapFromWorld(), false);
+  options.evaluation.fixed_latency = 0.0;
+  options.evaluation.alignment.rigid = true;
+  options.evaluation.alignment.reference_row = "xtion9";
+  const std::string unknown = evaluationError(options);
+  EXPECT_TRUE(contains(unknown, "no row xtion9 to fit on (the rows: xtion1, xtion2, xtion3, "
+                                "kalman0, fusion)")) << unknown;
+  options.evaluation.alignment.reference_row.clear();
+  options.bag = twoPeopleBag();
+  const std::string people = evaluationError(options);
+  EXPECT_TRUE(contains(people, "rigid alignment needs one person in the truth; it has 2 (ids 1, 2)"))
+      << people;
+}
+
+TEST(BagEvaluation, WithoutTruthEveryRowHasItsTruthFreeFigures) {
+  sf::BagEvaluationOptions options;
+  options.bag = fusedBag();
+  options.evaluation.fixed_latency = 0.0;
+  const sf::eval::EvaluationResult with_truth = sf::evaluateBag(options).result;
+  EXPECT_TRUE(with_truth.truth);
+
+  options.bag = rewrittenBag("bag_evaluation_no_truth.bag", Eigen::Isometry3d::Identity(), false, true);
+  const sf::BagEvaluation evaluation = sf::evaluateBag(options);
+  const sf::eval::EvaluationResult& result = evaluation.result;
+  EXPECT_FALSE(result.truth);
+  EXPECT_FALSE(evaluation.truth_topic_found);
+  std::vector<std::string> names;
+  for (const auto& r : result.rows) names.push_back(r.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"xtion1", "xtion2", "xtion3", "kalman0", "fusion"}));
+  EXPECT_GT(result.frames, 230);
+  for (const auto& r : result.rows) {
+    ASSERT_TRUE(r.truth_free.has_value()) << r.name;
+    const sf::eval::TruthFreeFigures& figures = *r.truth_free;
+    const bool sensor = r.name.rfind("xtion", 0) == 0;
+    EXPECT_EQ(figures.to_sensors.size(), sensor ? 0u : 3u) << r.name;
+    std::printf("%-8s jitter %.2f m/s2, bone std %.1f mm", r.name.c_str(),
+                figures.steadiness.jitter, 1e3 * figures.steadiness.mean_bone_std);
+    for (const auto& distance : figures.to_sensors) {
+      std::printf(", to %s %.1f mm", distance.sensor.c_str(), 1e3 * distance.median);
+      // The sensors' own error (about 50-110 mm against the truth) bounds it.
+      EXPECT_GT(distance.median, 0.01) << r.name << " " << distance.sensor;
+      EXPECT_LT(distance.median, 0.2) << r.name << " " << distance.sensor;
+      EXPECT_GT(distance.count, 200) << r.name << " " << distance.sensor;
+    }
+    std::printf("\n");
+    // The same stream with or without the truth: the same figures.
+    const sf::eval::TruthFreeFigures& same = *row(with_truth, r.name).truth_free;
+    EXPECT_DOUBLE_EQ(figures.steadiness.jitter, same.steadiness.jitter) << r.name;
+    EXPECT_DOUBLE_EQ(figures.steadiness.mean_bone_std, same.steadiness.mean_bone_std) << r.name;
+  }
+  // The fusion is steadier than every sensor it fuses.
+  for (const char* sensor : {"xtion1", "xtion2", "xtion3"}) {
+    EXPECT_LT(row(result, "fusion").truth_free->steadiness.jitter,
+              row(result, sensor).truth_free->steadiness.jitter) << sensor;
+  }
+  const std::string json = sf::eval::reportJson(result.rows, std::nan(""), result.frames,
+                                                result.truth, result.alignment);
+  EXPECT_TRUE(contains(json, "{\"rows\": [{\"name\": \"xtion1\", \"truth_free\": {\"frames\": "));
+  EXPECT_TRUE(contains(json, "\"to_sensors\": {\"xtion1\": {\"median_mm\": "));
+  EXPECT_TRUE(contains(json, "\"latency_s\": null, \"frames\": "));
+  EXPECT_TRUE(contains(json, "\"truth\": false, \"alignment\": null}"));
+  const std::string table = sf::eval::truthFreeTable(result.rows, true);
+  EXPECT_TRUE(contains(table, "to_xtion3_mm")) << table;
+  EXPECT_TRUE(contains(table, "bone-length std per bone (mm)")) << table;
+  EXPECT_TRUE(contains(table, "left_elbow-left_hand")) << table;
+
+  options.evaluation.alignment.rigid = true;
+  const std::string message = evaluationError(options);
+  EXPECT_TRUE(contains(message, "--align rigid needs the ground truth")) << message;
+}

@@ -18,16 +18,8 @@
 //   valid in the estimate and with j and its twin valid in the truth, is swapped when
 //   |estimate_j - truth_twin| + swap_margin < |estimate_j - truth_j|. Head, neck and torso
 //   never swap.
-// - Jitter: the mean magnitude of each joint's acceleration (m/s^2), by second differences
-//   over three consecutive estimates with their real spacing
-//   (a = 2 ((p2 - p1) / dt2 - (p1 - p0) / dt1) / (dt1 + dt2), exact for a parabola). Consecutive
-//   means added one after the other by add(); addMissing() breaks the chain (the estimator
-//   lost the person). A triple is skipped when a spacing is not in (0, max_jitter_gap], and
-//   per joint when the joint is invalid in one of the three. Overall: the mean over every
-//   joint's samples.
-// - Bone length: for each of the 14 core::skeletonBones(), the standard deviation (population
-//   form, divided by n) of its length over the estimates in which both ends are valid (bones
-//   seen fewer than twice are left out). Overall: the mean over the bones; per joint: the mean
+// - Jitter and bone length: as steadiness_metrics.h, over the estimates add() is given
+//   (addMissing() breaks the chain of consecutive estimates). Per joint, bone_std is the mean
 //   over the bones that end at that joint.
 // A figure without data is NaN (fractions when nothing was scored, too).
 #pragma once
@@ -36,6 +28,7 @@
 #include <vector>
 
 #include "skeleton_fusion/core/skeleton_model.h"
+#include "skeleton_fusion/eval/steadiness_metrics.h"
 
 namespace skeleton_fusion::eval {
 
@@ -67,6 +60,7 @@ struct AccuracySummary {
   long missing_frames = 0;  // addMissing() calls
   AccuracyFigures overall;
   std::array<AccuracyFigures, core::kJointCount> per_joint;
+  SteadinessFigures steadiness;  // the jitter and bone figures above, and each bone's own
 };
 
 class AccuracyAccumulator {
@@ -84,20 +78,6 @@ class AccuracyAccumulator {
  private:
   friend AccuracySummary pooledSummary(const std::vector<AccuracyAccumulator>& parts);
 
-  struct RunningVariance {  // Welford's update, stable over long runs
-    long count = 0;
-    double mean = 0.0;
-    double sum_squared_deviations = 0.0;
-    void add(double value);
-    double populationStd() const;
-  };
-  struct StampedEstimate {
-    double stamp;
-    core::Skeleton skeleton;
-  };
-
-  void addAcceleration(const StampedEstimate& newest);
-
   AccuracyOptions options_;
   long frames_ = 0;
   long missing_frames_ = 0;
@@ -105,10 +85,7 @@ class AccuracyAccumulator {
   std::array<long, core::kJointCount> misses_{};
   long swapped_frames_ = 0;
   std::array<long, core::kJointCount> swapped_joints_{};
-  std::array<double, core::kJointCount> acceleration_sum_{};
-  std::array<long, core::kJointCount> acceleration_count_{};
-  std::vector<StampedEstimate> previous_;  // the last (up to) two estimates, oldest first
-  std::vector<RunningVariance> bone_lengths_;  // one per core::skeletonBones()
+  SteadinessAccumulator steadiness_;  // jitter and bone lengths of the estimates
 };
 
 // The figures of several accumulators' frames together (one per person of a row): errors,

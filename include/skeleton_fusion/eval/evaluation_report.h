@@ -14,7 +14,9 @@
 #include "skeleton_fusion/eval/accuracy_metrics.h"
 #include "skeleton_fusion/eval/common_joints.h"
 #include "skeleton_fusion/eval/labelling_recovery.h"
+#include "skeleton_fusion/eval/rigid_alignment.h"
 #include "skeleton_fusion/eval/tracking_metrics.h"
+#include "skeleton_fusion/eval/truth_free_figures.h"
 
 namespace skeleton_fusion::eval {
 
@@ -39,6 +41,17 @@ struct ReportRow {
   std::optional<TrackingFigures> tracking;
   // Per person, in id order; empty when the truth has one person.
   std::vector<PersonReport> people;
+  // Over every frame of the row's stream, truth or not (truth_free_figures.h); empty for
+  // best_sensor (no stream of its own).
+  std::optional<TruthFreeFigures> truth_free;
+};
+
+// The rigid alignment of the truth's frame to the world (evaluation_session.h).
+struct AlignmentReport {
+  std::string reference_row;  // the row whose skeletons it was fitted on
+  long frames = 0;            // of that row, paired with the truth
+  int rounds = 0;             // fits made, alternating with the latency search
+  SkeletonAlignment alignment;
 };
 
 // Header, then one line per row (overall figures), columns aligned:
@@ -55,6 +68,19 @@ std::string reportTable(const std::vector<ReportRow>& rows);
 // IDR (%). Rows with people: then per person "<row> (person N)" with its present frames,
 // matched, missed%, switches, fragmentations and, as `identity`, the track IDF1 gave it.
 std::string trackingTable(const std::vector<ReportRow>& rows);
+
+// The truth-free figures of the rows that have them (empty text when none does), columns
+// aligned: name, frames, frames with a skeleton, jitter (m/s^2), mean bone std (mm), then the
+// median distance (mm) to each sensor found in the rows ("to_<sensor>_mm"; "-" for the sensors'
+// own rows); then, when `per_bone`, a second table of each bone's std (mm), bones as
+// "<joint>-<joint>".
+std::string truthFreeTable(const std::vector<ReportRow>& rows, bool per_bone);
+
+// "rigid alignment on <row> (N frames): rotation q = (w, x, y, z), rpy = (r, p, y) deg,
+// translation = (x, y, z) m, labelling as-is|mirrored (RMS as-is a mm, mirrored b mm),
+// residual RMS r mm, median m mm, K of M joint pairs kept after outlier rejection, F fits;
+// R rounds with the latency search", on a few lines.
+std::string alignmentText(const AlignmentReport& alignment);
 
 // {"rows": [{"name": ..., "within_mm": {"50": f, "100": f, "150": f, "200": f},
 //   "mpjpe_mm": x, "median_mm": x, "p95_mm": x, "max_mm": x, "swaps": n, "jitter": x,
@@ -74,7 +100,18 @@ std::string trackingTable(const std::vector<ReportRow>& rows);
 //                            "identity_frames": n} or null}, ...]  only when there are people
 //  }, ...], "latency_s": x, "frames": n}
 // latency_s may be NaN (not estimated): null.
+// A row with truth-free figures has one more key, "truth_free": {"frames": n,
+//   "skeleton_frames": n, "jitter": x (m/s^2), "jitter_samples": n, "bone_std_mm": x (mean
+//   over the bones), "bones": {"head-neck": {"mean_mm": x, "std_mm": x, "count": n}, ... the 14
+//   bones}, "to_sensors": {"<sensor>": {"median_mm": x, "count": n}, ...}}.
 std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames);
+// The same, ending with "truth": true|false and "alignment": {"reference_row": name,
+// "frames": n, "rounds": n, "mirrored": b, "rotation_xyzw": [x, y, z, w],
+// "rpy_deg": [r, p, y], "translation_m": [x, y, z], "rms_mm": x, "median_mm": x,
+// "rms_as_is_mm": x, "rms_mirrored_mm": x, "pairs_used": n, "pairs_total": n, "fits": n} or
+// null. Without truth (truth false) each row has only "name" and "truth_free".
+std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames,
+                       bool truth, const std::optional<AlignmentReport>& alignment);
 
 // Header line, then per row one line with joint "all" and one per joint (in joint order):
 // name,joint,within_50,within_100,within_150,within_200,mpjpe_mm,median_mm,p95_mm,max_mm,

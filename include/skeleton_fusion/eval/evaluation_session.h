@@ -18,6 +18,22 @@
 // clocks must be known before any frame is scored. It is estimated from the sensors' raw
 // skeletons (a fusion method's own lag is part of its error, not of the clocks' offset), or
 // from every stream when there is no sensor, unless it is fixed.
+//
+// Rigid alignment (AlignmentOptions::rigid, evaluate --align rigid): when the truth's frame
+// was never calibrated to the estimates' world, one rigid transform (rigid_alignment.h, both
+// labellings tried) is fitted on one reference row's skeletons against the truth at the same
+// instants, and the truth moved by it (and relabelled when mirrored) before anything is scored:
+// every row is scored against the same moved truth, so the rows stay comparable. The reference
+// row is a sensor's by default (the first sensor row): the raw measurements, which every method
+// starts from; fitted on a fusion row, the transform would absorb that method's own errors and
+// favour it. Only the reference's frames with exactly one skeleton are paired, and the truth
+// must have one person. With the latency estimated, fit and latency search alternate: fit at
+// latency 0, search the latency against the moved truth, refit at that latency, and so on
+// until the latency moves by less than latency_tolerance (or max_rounds fits).
+//
+// Without any truth sample (a recording without MoCap), result() gives one row per stream
+// with only its truth-free figures (truth_free_figures.h) and EvaluationResult::truth false;
+// with truth, every row but best_sensor has them too, over all of its stream's frames.
 #pragma once
 
 #include <map>
@@ -27,12 +43,23 @@
 
 #include "skeleton_fusion/eval/accuracy_metrics.h"
 #include "skeleton_fusion/eval/evaluation_report.h"
+#include "skeleton_fusion/eval/identified_skeleton.h"
 #include "skeleton_fusion/eval/latency_search.h"
+#include "skeleton_fusion/eval/rigid_alignment.h"
 #include "skeleton_fusion/eval/scored_frame.h"
 #include "skeleton_fusion/eval/tracking_metrics.h"
+#include "skeleton_fusion/eval/truth_free_figures.h"
 #include "skeleton_fusion/eval/truth_track.h"
 
 namespace skeleton_fusion::eval {
+
+struct AlignmentOptions {
+  bool rigid = false;          // false: the truth is in the estimates' frame as it is
+  std::string reference_row;   // empty: the first sensor row, or the first row without sensors
+  RigidFitOptions fit;
+  int max_rounds = 5;               // fits at most, alternating with the latency search (>= 1)
+  double latency_tolerance = 5e-4;  // s; the alternation stops when the latency moves less
+};
 
 struct EvaluationOptions {
   std::optional<double> fixed_latency;  // s; empty: estimated (latency_search.h's convention)
@@ -43,12 +70,7 @@ struct EvaluationOptions {
   size_t max_estimates_per_stream = 30 * 60 * 60;  // an hour at 30 Hz; older ones are dropped
   // m: a skeleton farther than this (MPJPE over common joints) from a person is not theirs.
   double match_gate = kDefaultMatchGate;
-};
-
-// A skeleton with its id: a ground-truth person's, a fusion track's or a sensor's user label.
-struct IdentifiedSkeleton {
-  int id = 0;
-  core::Skeleton skeleton;
+  AlignmentOptions alignment;
 };
 
 struct EvaluationResult {
@@ -60,6 +82,10 @@ struct EvaluationResult {
   double latency = 0.0;         // s, used to score (estimated or fixed)
   bool latency_estimated = false;
   long frames = 0;              // instants scored in the best_sensor row (or the first row)
+  // False when no truth sample was added: the rows have only truth-free figures, frames is
+  // the most frames of a row and latency 0 (not estimated).
+  bool truth = true;
+  std::optional<AlignmentReport> alignment;  // with AlignmentOptions::rigid
 };
 
 class EvaluationSession {
@@ -83,16 +109,15 @@ class EvaluationSession {
   void addEstimate(const std::string& stream, bool is_sensor, double stamp,
                    const core::Skeleton* skeleton);
 
+  // Throws std::invalid_argument when the rigid alignment cannot be made (no such reference
+  // row, several people in the truth, too few or collinear joint pairs), saying why.
   EvaluationResult result() const;
   // Truth samples with at least one person.
   long truthSamples() const { return truth_samples_; }
   long truthResets() const { return coverage_.resets(); }
 
  private:
-  struct Estimate {
-    double stamp;
-    std::vector<IdentifiedSkeleton> skeletons;
-  };
+  using Estimate = StreamFrame;
   struct Stream {
     std::string name;
     bool is_sensor;
@@ -126,6 +151,16 @@ class EvaluationSession {
                               long* frames) const;
   PersonScore& personScore(StreamScore* score, int person) const;
   ReportRow row(const std::string& name, const StreamScore& score) const;
+  TruthFreeFigures truthFreeOf(const Stream& stream) const;
+  // The rows scored against the truth as it is (the whole evaluation without alignment).
+  EvaluationResult scoredResult() const;
+  EvaluationResult truthFreeResult() const;
+  EvaluationResult alignedResult() const;
+  const Stream& alignmentReference() const;
+  // The reference's frames paired with the truth `latency` before them.
+  std::vector<SkeletonPair> alignmentPairs(const Stream& reference, double latency) const;
+  // A copy whose truth is moved by `alignment` (and which does not align again).
+  EvaluationSession alignedCopy(const SkeletonAlignment& alignment) const;
 
   EvaluationOptions options_;
   std::map<int, TruthTrack> truth_;  // per person

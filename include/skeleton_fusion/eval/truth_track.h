@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -33,6 +34,9 @@ class TruthTrack {
 
   TruthAppend append(double stamp, const core::Skeleton& skeleton);
   void clear();
+  // Every sample replaced by change(sample), e.g. moved into another frame (a rigid move or a
+  // relabelling commutes with the interpolation, so at() then gives the moved truth).
+  void transformSamples(const std::function<core::Skeleton(const core::Skeleton&)>& change);
 
   // The truth at `stamp`, or nullopt outside [startTime(), endTime()] or across a gap.
   std::optional<core::Skeleton> at(double stamp) const;
