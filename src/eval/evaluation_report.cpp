@@ -206,6 +206,7 @@ std::string jsonAlignment(const std::optional<AlignmentReport>& report) {
          ", \"rms_as_is_mm\": " + jsonNumber(report->alignment.rms_as_is * kMillimetresPerMetre) +
          ", \"rms_mirrored_mm\": " +
          jsonNumber(report->alignment.rms_mirrored * kMillimetresPerMetre) +
+         ", \"relabelled_frames\": " + std::to_string(report->alignment.relabelled_frames) +
          ", \"pairs_used\": " + std::to_string(fit.pairs_used) +
          ", \"pairs_total\": " + std::to_string(fit.pairs_total) +
          ", \"fits\": " + std::to_string(fit.iterations) + "}";
@@ -492,7 +493,9 @@ std::string alignmentText(const AlignmentReport& report) {
        << t.x() << ", " << t.y() << ", " << t.z() << ") m\n  labelling "
        << (report.alignment.mirrored ? "mirrored (the truth's left and right exchanged)" : "as is")
        << std::setprecision(1) << " (residual RMS as is " << report.alignment.rms_as_is * 1e3
-       << " mm, mirrored " << report.alignment.rms_mirrored * 1e3 << " mm); residual RMS "
+       << " mm, mirrored " << report.alignment.rms_mirrored * 1e3 << " mm), "
+       << report.alignment.relabelled_frames << " frames taken with left and right exchanged"
+       << "; residual RMS "
        << fit.rms * 1e3 << " mm, median " << fit.median * 1e3 << " mm, " << fit.pairs_used << " of "
        << fit.pairs_total << " joint pairs kept after outlier rejection (" << fit.iterations
        << (fit.iterations == 1 ? " fit)\n" : " fits)\n");

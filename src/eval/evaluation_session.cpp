@@ -361,22 +361,22 @@ EvaluationResult EvaluationSession::truthFreeResult() const {
   return result;
 }
 
-const EvaluationSession::Stream& EvaluationSession::alignmentReference() const {
+std::vector<const EvaluationSession::Stream*> EvaluationSession::alignmentReference() const {
   const std::string& wanted = options_.alignment.reference_row;
   std::string names;
+  std::vector<const Stream*> sensors;
   for (const Stream& stream : streams_) {
-    if (!wanted.empty() && stream.name == wanted) return stream;
+    if (!wanted.empty() && stream.name == wanted) return {&stream};
     names += (names.empty() ? "" : ", ") + stream.name;
+    if (stream.is_sensor) sensors.push_back(&stream);
   }
   if (!wanted.empty()) {
     throw std::invalid_argument("rigid alignment: no row " + wanted + " to fit on (the rows: " +
                                 (names.empty() ? std::string("none") : names) + ")");
   }
-  for (const Stream& stream : streams_) {
-    if (stream.is_sensor) return stream;
-  }
+  if (!sensors.empty()) return sensors;
   if (streams_.empty()) throw std::invalid_argument("rigid alignment: no estimates to fit on");
-  return streams_.front();
+  return {&streams_.front()};
 }
 
 std::vector<SkeletonPair> EvaluationSession::alignmentPairs(const Stream& reference,
@@ -414,17 +414,23 @@ EvaluationResult EvaluationSession::alignedResult() const {
     throw std::invalid_argument("rigid alignment: max_rounds " +
                                 std::to_string(options.max_rounds) + " must be at least 1");
   }
-  const Stream& reference = alignmentReference();
+  const std::vector<const Stream*> reference = alignmentReference();
   AlignmentReport report;
-  report.reference_row = reference.name;
+  for (const Stream* stream : reference) {
+    report.reference_row += (report.reference_row.empty() ? "" : "+") + stream->name;
+  }
   double latency = options_.fixed_latency.value_or(0.0);
   bool estimated = false;
   for (;;) {
-    const std::vector<SkeletonPair> pairs = alignmentPairs(reference, latency);
+    std::vector<SkeletonPair> pairs;
+    for (const Stream* stream : reference) {
+      const std::vector<SkeletonPair> more = alignmentPairs(*stream, latency);
+      pairs.insert(pairs.end(), more.begin(), more.end());
+    }
     try {
       report.alignment = alignSkeletons(pairs, options.fit);
     } catch (const std::invalid_argument& error) {
-      throw std::invalid_argument("rigid alignment on row " + reference.name + " (" +
+      throw std::invalid_argument("rigid alignment on " + report.reference_row + " (" +
                                   std::to_string(pairs.size()) + " frames paired with the truth): " +
                                   error.what());
     }

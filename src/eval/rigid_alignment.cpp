@@ -111,32 +111,46 @@ RigidFit fitRigidTransform(const std::vector<Eigen::Vector3d>& source,
   return fit;
 }
 
+namespace {
+// The fit of every joint valid in both, the truth mirrored when `mirror`, the estimate of each
+// pair f mirrored when relabelled[f].
+RigidFit fitPairs(const std::vector<SkeletonPair>& pairs, bool mirror,
+                  const std::vector<char>& relabelled, const RigidFitOptions& options) {
+  std::vector<Eigen::Vector3d> source, target;
+  for (size_t f = 0; f < pairs.size(); ++f) {
+    const core::Skeleton truth = mirror ? core::mirrored(pairs[f].truth) : pairs[f].truth;
+    const core::Skeleton estimate =
+        relabelled[f] ? core::mirrored(pairs[f].estimate) : pairs[f].estimate;
+    for (int joint = 0; joint < core::kJointCount; ++joint) {
+      if (!truth.isValid(joint) || !estimate.isValid(joint)) continue;
+      source.push_back(truth.positions[joint]);
+      target.push_back(estimate.positions[joint]);
+    }
+  }
+  return fitRigidTransform(source, target, options);
+}
+}  // namespace
+
 SkeletonAlignment alignSkeletons(const std::vector<SkeletonPair>& pairs,
                                  const RigidFitOptions& options) {
-  const auto fitWith = [&](bool mirrored) {
-    std::vector<Eigen::Vector3d> source, target;
-    for (const SkeletonPair& pair : pairs) {
-      const core::Skeleton truth = mirrored ? core::mirrored(pair.truth) : pair.truth;
-      for (int joint = 0; joint < core::kJointCount; ++joint) {
-        if (!truth.isValid(joint) || !pair.estimate.isValid(joint)) continue;
-        source.push_back(truth.positions[joint]);
-        target.push_back(pair.estimate.positions[joint]);
-      }
-    }
-    return fitRigidTransform(source, target, options);
-  };
+  if (options.relabel_rounds < 0) {
+    throw std::invalid_argument("rigid fit: relabel_rounds " +
+                                std::to_string(options.relabel_rounds) + " must not be negative");
+  }
+  std::vector<char> relabelled(pairs.size(), 0);
   SkeletonAlignment alignment;
+  alignment.frames = static_cast<long>(pairs.size());
   std::string as_is_error;
   RigidFit as_is, mirrored;
   bool have_as_is = false, have_mirrored = false;
   try {
-    as_is = fitWith(false);
+    as_is = fitPairs(pairs, false, relabelled, options);
     have_as_is = true;
   } catch (const std::invalid_argument& error) {
     as_is_error = error.what();
   }
   try {
-    mirrored = fitWith(true);
+    mirrored = fitPairs(pairs, true, relabelled, options);
     have_mirrored = true;
   } catch (const std::invalid_argument&) {
   }
@@ -145,6 +159,23 @@ SkeletonAlignment alignSkeletons(const std::vector<SkeletonPair>& pairs,
   alignment.rms_mirrored = have_mirrored ? mirrored.rms : kNaN;
   alignment.mirrored = !have_as_is || (have_mirrored && mirrored.rms < as_is.rms);
   alignment.fit = alignment.mirrored ? mirrored : as_is;
+
+  for (int round = 0; round < options.relabel_rounds; ++round) {
+    bool changed = false;
+    for (size_t f = 0; f < pairs.size(); ++f) {
+      const bool relabel = !core::labelledLike(pairs[f].estimate, alignedTruth(pairs[f].truth, alignment));
+      changed = changed || relabel != static_cast<bool>(relabelled[f]);
+      relabelled[f] = relabel;
+    }
+    if (!changed) break;
+    try {
+      alignment.fit = fitPairs(pairs, alignment.mirrored, relabelled, options);
+    } catch (const std::invalid_argument&) {
+      break;  // the relabelled pairs are degenerate: the fit before stands
+    }
+  }
+  alignment.relabelled_frames = 0;
+  for (const char relabel : relabelled) alignment.relabelled_frames += relabel ? 1 : 0;
   return alignment;
 }
 

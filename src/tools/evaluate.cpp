@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
                       "and move the truth by it before scoring");
   command_line.text("align-row", &options.evaluation.alignment.reference_row, "ROW",
                     "the row --align rigid fits on (a sensor, fusion or a method)",
-                    "the first sensor row");
+                    "every sensor row pooled");
   command_line.number("align-outlier-factor", &options.evaluation.alignment.fit.outlier_factor,
                       "K", tools::Bounds::aboveZero(100.0, ""),
                       "--align rigid leaves out joint pairs farther than K times the median "

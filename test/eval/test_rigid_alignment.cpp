@@ -217,3 +217,26 @@ TEST(RigidAlignment, DegenerateInputIsRefusedSayingWhy) {
   const std::string options = thrownBy([&] { eval::fitRigidTransform(source, source, bad); });
   EXPECT_TRUE(contains(options, "outlier_factor 0.5 must be finite and above 1")) << options;
 }
+
+TEST(RigidAlignment, FramesSwappedOneByOneAreRelabelledAndDoNotPullTheFit) {
+  // Every fourth frame with the estimate's left and right exchanged, as NiTE does in back
+  // views: the labelling as a whole stays as is, the 25 frames are taken exchanged and the fit
+  // keeps every pair; without relabelling, their lateral joints (25 frames x 12) are outliers.
+  const Eigen::Isometry3d truth = knownTransform();
+  std::vector<eval::SkeletonPair> pairs = walkingPairs(truth, false, 6);
+  for (size_t f = 0; f < pairs.size(); f += 4) pairs[f].estimate = core::mirrored(pairs[f].estimate);
+  const eval::SkeletonAlignment alignment = eval::alignSkeletons(pairs);
+  EXPECT_FALSE(alignment.mirrored);
+  EXPECT_EQ(alignment.frames, 100);
+  EXPECT_EQ(alignment.relabelled_frames, 25);
+  EXPECT_LT(rotationError(alignment.fit.transform, truth), 0.005);
+  EXPECT_LT((alignment.fit.transform.translation() - truth.translation()).norm(), 0.005);
+  EXPECT_NEAR(alignment.fit.rms, 0.01 * std::sqrt(3.0), 0.002);
+
+  eval::RigidFitOptions no_relabelling;
+  no_relabelling.relabel_rounds = 0;
+  const eval::SkeletonAlignment plain = eval::alignSkeletons(pairs, no_relabelling);
+  EXPECT_EQ(plain.relabelled_frames, 0);
+  EXPECT_GE(alignment.fit.pairs_used, 1495);
+  EXPECT_LE(plain.fit.pairs_used, 1500 - 250);
+}

@@ -372,36 +372,38 @@ TEST(BagEvaluation, RigidAlignmentOfAnUncalibratedMocapFrameGivesTheCalibratedFi
   options.bag = rewrittenBag("bag_evaluation_mocap_frame.bag", mocapFromWorld(), false);
   const sf::BagEvaluation unaligned = sf::evaluateBag(options);
   EXPECT_EQ(unaligned.truth_frame, "mocap");
-  EXPECT_GT(row(unaligned.result, "fusion").summary.overall.mpjpe, 1.0);  // metres off, as is
+  // Metres off as it is: beyond the matching gate, every person a miss.
+  EXPECT_LT(row(unaligned.result, "fusion").summary.overall.within[3], 0.01);
 
   options.evaluation.alignment.rigid = true;
   const sf::eval::EvaluationResult aligned = sf::evaluateBag(options).result;
   ASSERT_TRUE(aligned.alignment.has_value());
   const sf::eval::AlignmentReport& report = *aligned.alignment;
-  EXPECT_EQ(report.reference_row, "xtion1");  // the first sensor row
+  EXPECT_EQ(report.reference_row, "xtion1+xtion2+xtion3");  // every sensor row
   EXPECT_FALSE(report.alignment.mirrored);
   EXPECT_EQ(report.rounds, 1);  // the latency is fixed
-  EXPECT_GT(report.frames, 200);
+  EXPECT_GT(report.frames, 3 * 200);
   const Eigen::Isometry3d world_from_mocap = mocapFromWorld().inverse();
   const Eigen::Isometry3d& fitted = report.alignment.fit.transform;
-  std::printf("fitted on xtion1: %.3f deg and %.1f mm from the true transform, residual RMS "
-              "%.1f mm, %ld of %ld pairs\n",
+  std::printf("fitted on the sensors: %.3f deg and %.1f mm from the true transform, residual RMS "
+              "%.1f mm, %ld of %ld pairs, %ld of %ld frames relabelled\n",
               rotationError(fitted, world_from_mocap) * 180.0 / M_PI,
               1e3 * (fitted.translation() - world_from_mocap.translation()).norm(),
               1e3 * report.alignment.fit.rms, report.alignment.fit.pairs_used,
-              report.alignment.fit.pairs_total);
+              report.alignment.fit.pairs_total, report.alignment.relabelled_frames,
+              report.alignment.frames);
   EXPECT_LT(rotationError(fitted, world_from_mocap), 0.5 * M_PI / 180.0);
   EXPECT_LT((fitted.translation() - world_from_mocap.translation()).norm(), 0.02);
   EXPECT_LT(report.alignment.rms_as_is, report.alignment.rms_mirrored);
-  expectSameFigures(aligned, calibrated, 0.002);
+  expectSameFigures(aligned, calibrated, 0.001);
 
   // The report says it, in the table's header text and in the JSON.
   const std::string text = sf::eval::alignmentText(report);
-  EXPECT_TRUE(contains(text, "fitted on xtion1")) << text;
+  EXPECT_TRUE(contains(text, "fitted on xtion1+xtion2+xtion3")) << text;
   EXPECT_TRUE(contains(text, "labelling as is")) << text;
   const std::string json = sf::eval::reportJson(aligned.rows, aligned.latency, aligned.frames,
                                                 aligned.truth, aligned.alignment);
-  for (const char* part : {"\"truth\": true, \"alignment\": {\"reference_row\": \"xtion1\", ",
+  for (const char* part : {"\"truth\": true, \"alignment\": {\"reference_row\": \"xtion1+xtion2+xtion3\", ",
                            "\"mirrored\": false, \"rotation_xyzw\": [", "\"rpy_deg\": [",
                            "\"translation_m\": [", "\"rms_mm\": ", "\"pairs_used\": "}) {
     EXPECT_TRUE(contains(json, part)) << part;
@@ -419,10 +421,12 @@ TEST(BagEvaluation, RigidAlignmentFindsAMirroredTruthAndTheLatencyWithIt) {
   options.evaluation.latency_search.min_latency = -0.2;
   options.evaluation.latency_search.max_latency = 0.2;
   options.evaluation.alignment.rigid = true;
-  options.evaluation.alignment.reference_row = "xtion2";
   const sf::eval::EvaluationResult aligned = sf::evaluateBag(options).result;
   ASSERT_TRUE(aligned.alignment.has_value());
-  EXPECT_EQ(aligned.alignment->reference_row, "xtion2");
+  std::printf("mirrored truth: latency %.2f ms after %d rounds, %.3f deg from the true rotation\n",
+              1e3 * aligned.latency, aligned.alignment->rounds,
+              rotationError(aligned.alignment->alignment.fit.transform, mocapFromWorld().inverse()) *
+                  180.0 / M_PI);
   EXPECT_TRUE(aligned.alignment->alignment.mirrored);
   EXPECT_TRUE(aligned.latency_estimated);
   EXPECT_NEAR(aligned.latency, 0.0, 0.01);

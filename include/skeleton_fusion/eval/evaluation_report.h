@@ -48,8 +48,8 @@ struct ReportRow {
 
 // The rigid alignment of the truth's frame to the world (evaluation_session.h).
 struct AlignmentReport {
-  std::string reference_row;  // the row whose skeletons it was fitted on
-  long frames = 0;            // of that row, paired with the truth
+  std::string reference_row;  // the row(s) whose skeletons it was fitted on ("xtion1+xtion2")
+  long frames = 0;            // of those rows, paired with the truth
   int rounds = 0;             // fits made, alternating with the latency search
   SkeletonAlignment alignment;
 };
@@ -77,8 +77,8 @@ std::string trackingTable(const std::vector<ReportRow>& rows);
 std::string truthFreeTable(const std::vector<ReportRow>& rows, bool per_bone);
 
 // "rigid alignment on <row> (N frames): rotation q = (w, x, y, z), rpy = (r, p, y) deg,
-// translation = (x, y, z) m, labelling as-is|mirrored (RMS as-is a mm, mirrored b mm),
-// residual RMS r mm, median m mm, K of M joint pairs kept after outlier rejection, F fits;
+// translation = (x, y, z) m, labelling as-is|mirrored (RMS as-is a mm, mirrored b mm), F
+// frames taken with left and right exchanged, residual RMS r mm, median m mm, K of M joint pairs kept after outlier rejection, F fits;
 // R rounds with the latency search", on a few lines.
 std::string alignmentText(const AlignmentReport& alignment);
 
@@ -108,8 +108,8 @@ std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, lon
 // The same, ending with "truth": true|false and "alignment": {"reference_row": name,
 // "frames": n, "rounds": n, "mirrored": b, "rotation_xyzw": [x, y, z, w],
 // "rpy_deg": [r, p, y], "translation_m": [x, y, z], "rms_mm": x, "median_mm": x,
-// "rms_as_is_mm": x, "rms_mirrored_mm": x, "pairs_used": n, "pairs_total": n, "fits": n} or
-// null. Without truth (truth false) each row has only "name" and "truth_free".
+// "rms_as_is_mm": x, "rms_mirrored_mm": x, "relabelled_frames": n, "pairs_used": n,
+// "pairs_total": n, "fits": n} or null. Without truth (truth false) each row has only "name" and "truth_free".
 std::string reportJson(const std::vector<ReportRow>& rows, double latency_s, long frames,
                        bool truth, const std::optional<AlignmentReport>& alignment);
 

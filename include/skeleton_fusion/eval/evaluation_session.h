@@ -23,11 +23,11 @@
 // was never calibrated to the estimates' world, one rigid transform (rigid_alignment.h, both
 // labellings tried) is fitted on one reference row's skeletons against the truth at the same
 // instants, and the truth moved by it (and relabelled when mirrored) before anything is scored:
-// every row is scored against the same moved truth, so the rows stay comparable. The reference
-// row is a sensor's by default (the first sensor row): the raw measurements, which every method
-// starts from; fitted on a fusion row, the transform would absorb that method's own errors and
-// favour it. Only the reference's frames with exactly one skeleton are paired, and the truth
-// must have one person. With the latency estimated, fit and latency search alternate: fit at
+// every row is scored against the same moved truth, so the rows stay comparable. By default the
+// fit pools every sensor row's frames: the raw measurements, which every method starts from;
+// fitted on a fusion row, the transform would absorb that method's own errors and favour it
+// (reference_row names one row instead). Only frames with exactly one skeleton are paired, and
+// the truth must have one person. With the latency estimated, fit and latency search alternate: fit at
 // latency 0, search the latency against the moved truth, refit at that latency, and so on
 // until the latency moves by less than latency_tolerance (or max_rounds fits).
 //
@@ -55,7 +55,7 @@ namespace skeleton_fusion::eval {
 
 struct AlignmentOptions {
   bool rigid = false;          // false: the truth is in the estimates' frame as it is
-  std::string reference_row;   // empty: the first sensor row, or the first row without sensors
+  std::string reference_row;   // empty: every sensor row pooled (or the first row without any)
   RigidFitOptions fit;
   int max_rounds = 5;               // fits at most, alternating with the latency search (>= 1)
   double latency_tolerance = 5e-4;  // s; the alternation stops when the latency moves less
@@ -156,7 +156,8 @@ class EvaluationSession {
   EvaluationResult scoredResult() const;
   EvaluationResult truthFreeResult() const;
   EvaluationResult alignedResult() const;
-  const Stream& alignmentReference() const;
+  // The rows the alignment is fitted on: the one named, or every sensor row.
+  std::vector<const Stream*> alignmentReference() const;
   // The reference's frames paired with the truth `latency` before them.
   std::vector<SkeletonPair> alignmentPairs(const Stream& reference, double latency) const;
   // A copy whose truth is moved by `alignment` (and which does not align again).

@@ -14,7 +14,12 @@
 // pair, tried with both labellings: the truth as it is and with its left and right joints
 // exchanged (a sensor's "left" may be the person's right, and a rigid transform cannot mirror);
 // the labelling with the smaller RMS residual wins. Exchanging the truth's labels is the same
-// as exchanging every estimate's, so one aligned truth serves every row.
+// as exchanging every estimate's, so one aligned truth serves every row. Then, from the winner,
+// frame by frame: a sensor swaps left and right in some frames only (NiTE in back views), and
+// such a frame pulls the fit like a dozen outliers at once. So each frame whose estimate,
+// with its left and right exchanged, lies nearer the moved truth (core::labelledLike) is
+// taken exchanged, and the fit made again, until no frame changes (at most relabel_rounds
+// refits). The frames so taken are counted; the scoring still counts them as swapped.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -33,6 +38,8 @@ struct RigidFitOptions {
   // m: either point set must spread at least this far (standard deviation) along its second
   // principal axis, or the rotation about the line they lie on is undetermined.
   double min_spread = 0.02;
+  // alignSkeletons: refits with each frame in its nearer labelling (0: none; >= 0).
+  int relabel_rounds = 5;
 
   // Empty when usable, else what is wrong, naming the value.
   std::string validationError() const;
@@ -61,8 +68,12 @@ struct SkeletonPair {
 struct SkeletonAlignment {
   RigidFit fit;           // truth frame (relabelled when mirrored) -> estimates' frame
   bool mirrored = false;  // the truth's left and right exchanged before the transform
-  double rms_as_is = 0.0;     // m, each labelling's residual RMS; NaN when it could not be fitted
+  // m, each labelling's residual RMS before any frame is relabelled; NaN when it could not be
+  // fitted.
+  double rms_as_is = 0.0;
   double rms_mirrored = 0.0;
+  long frames = 0;             // pairs given
+  long relabelled_frames = 0;  // of those, taken with the estimate's left and right exchanged
 };
 
 // Pairs joint by joint, only joints valid in both (a truth joint of confidence 0 is never
