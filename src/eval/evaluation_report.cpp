@@ -486,18 +486,19 @@ std::string alignmentText(const AlignmentReport& report) {
   std::ostringstream text = classicStream();
   text << std::fixed << std::setprecision(4) << "rigid alignment (truth frame -> world) fitted on "
        << printableName(report.reference_row) << " (" << report.frames << " frames, "
-       << report.rounds << (report.rounds == 1 ? " fit" : " fits alternating with the latency search")
+       << report.rounds
+       << (report.rounds == 1 ? " fit" : " fits alternating with the latency search")
        << "):\n  rotation q (w x y z) = (" << rotation.w() << ", " << rotation.x() << ", "
        << rotation.y() << ", " << rotation.z() << std::setprecision(2) << "), rpy = (" << rpy.x()
        << ", " << rpy.y() << ", " << rpy.z() << ") deg, translation = (" << std::setprecision(4)
        << t.x() << ", " << t.y() << ", " << t.z() << ") m\n  labelling "
        << (report.alignment.mirrored ? "mirrored (the truth's left and right exchanged)" : "as is")
-       << std::setprecision(1) << " (residual RMS as is " << report.alignment.rms_as_is * 1e3
-       << " mm, mirrored " << report.alignment.rms_mirrored * 1e3 << " mm), "
+       << " (residual RMS as is " << tableCell(report.alignment.rms_as_is * 1e3, 0)
+       << " mm, mirrored " << tableCell(report.alignment.rms_mirrored * 1e3, 0) << " mm), "
        << report.alignment.relabelled_frames << " frames taken with left and right exchanged"
-       << "; residual RMS "
-       << fit.rms * 1e3 << " mm, median " << fit.median * 1e3 << " mm, " << fit.pairs_used << " of "
-       << fit.pairs_total << " joint pairs kept after outlier rejection (" << fit.iterations
+       << std::setprecision(1) << "; residual RMS " << fit.rms * 1e3 << " mm, median "
+       << fit.median * 1e3 << " mm, " << fit.pairs_used << " of " << fit.pairs_total
+       << " joint pairs kept after outlier rejection (" << fit.iterations
        << (fit.iterations == 1 ? " fit)\n" : " fits)\n");
   return text.str();
 }
