@@ -27,10 +27,15 @@ const eval::ReportRow& row(const eval::EvaluationResult& result, const std::stri
 
 // 10 s of a walking person, truth at 120 Hz; two sensors at 30 Hz: xtion1 always 30 mm off,
 // xtion2 120 mm off except on even frames where it is 10 mm off; a fusion stream exact but
-// missing every 10th frame.
-EvaluationSession makeSession(const EvaluationOptions& options, double sensor_delay) {
+// missing every 10th frame. The truth moved by `mocap_from_world` (an uncalibrated MoCap
+// frame), or none at all when `with_truth` is false.
+EvaluationSession makeSession(const EvaluationOptions& options, double sensor_delay,
+                              const Eigen::Isometry3d& mocap_from_world = Eigen::Isometry3d::Identity(),
+                              bool with_truth = true) {
   EvaluationSession session(options);
-  for (int i = 0; i <= 1200; ++i) session.addTruth(i / 120.0, core::walkingSkeleton(i / 120.0));
+  for (int i = 0; i <= 1200 && with_truth; ++i) {
+    session.addTruth(i / 120.0, core::transformed(core::walkingSkeleton(i / 120.0), mocap_from_world));
+  }
   for (int f = 30; f < 270; ++f) {
     const double t = f / 30.0;
     const core::Skeleton one = shifted(core::walkingSkeleton(t), 0.03);
@@ -290,4 +295,62 @@ TEST(EvaluationSession, AnEmptyTruthSampleMeansNobodyThereSoEveryTrackIsFalse) {
   EXPECT_EQ(fused.tracking->false_positives, 4);
   EXPECT_TRUE(std::isnan(fused.tracking->mota));
   EXPECT_EQ(fused.summary.overall.count, 0);
+}
+
+TEST(EvaluationSession, RigidAlignmentMovesTheTruthOnceForEveryRowAndAbsorbsItsReferencesOffset) {
+  // The truth in a frame turned 90 degrees about z and 3 m away. Fitted on xtion1 alone (a
+  // constant 30 mm offset along y, a rigid move), the fit takes that offset in: xtion1 scores
+  // 0, and the exact fusion the 30 mm, against the same moved truth.
+  Eigen::Isometry3d mocap_from_world = Eigen::Isometry3d::Identity();
+  mocap_from_world.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  mocap_from_world.translation() = Eigen::Vector3d(3.0, 0.0, 0.0);
+  EvaluationOptions options;
+  options.fixed_latency = 0.0;
+  options.alignment.rigid = true;
+  options.alignment.reference_row = "xtion1";
+  const eval::EvaluationResult result = makeSession(options, 0.0, mocap_from_world).result();
+  ASSERT_TRUE(result.alignment.has_value());
+  EXPECT_EQ(result.alignment->reference_row, "xtion1");
+  EXPECT_EQ(result.alignment->frames, 240);
+  EXPECT_EQ(result.alignment->rounds, 1);
+  EXPECT_FALSE(result.alignment->alignment.mirrored);
+  EXPECT_EQ(result.alignment->alignment.relabelled_frames, 0);
+  EXPECT_NEAR(result.alignment->alignment.fit.rms, 0.0, 1e-9);
+  Eigen::Isometry3d expected = mocap_from_world.inverse();
+  expected.pretranslate(Eigen::Vector3d(0.0, 0.03, 0.0));
+  EXPECT_TRUE(result.alignment->alignment.fit.transform.isApprox(expected, 1e-9));
+  EXPECT_NEAR(row(result, "xtion1").summary.overall.mpjpe, 0.0, 1e-9);
+  EXPECT_NEAR(row(result, "full_mirror").summary.overall.mpjpe, 0.03, 1e-9);
+  EXPECT_TRUE(row(result, "full_mirror").truth_free.has_value());
+  EXPECT_FALSE(row(result, "best_sensor").truth_free.has_value());
+
+  // On the fusion instead: it scores 0, xtion1 the 30 mm.
+  options.alignment.reference_row = "full_mirror";
+  const eval::EvaluationResult on_fusion = makeSession(options, 0.0, mocap_from_world).result();
+  EXPECT_NEAR(row(on_fusion, "full_mirror").summary.overall.mpjpe, 0.0, 1e-9);
+  EXPECT_NEAR(row(on_fusion, "xtion1").summary.overall.mpjpe, 0.03, 1e-9);
+}
+
+TEST(EvaluationSession, WithoutTruthEachStreamHasItsTruthFreeFiguresOnly) {
+  const eval::EvaluationResult result =
+      makeSession(EvaluationOptions(), 0.0, Eigen::Isometry3d::Identity(), false).result();
+  EXPECT_FALSE(result.truth);
+  ASSERT_EQ(result.rows.size(), 3u);  // no best_sensor: it needs the truth
+  EXPECT_EQ(result.rows[2].name, "full_mirror");
+  EXPECT_EQ(result.frames, 240);
+  const eval::TruthFreeFigures& fused = *result.rows[2].truth_free;
+  EXPECT_EQ(fused.frames, 240);
+  EXPECT_EQ(fused.skeleton_frames, 216);
+  ASSERT_EQ(fused.to_sensors.size(), 2u);
+  EXPECT_NEAR(fused.to_sensors[0].median, 0.03, 1e-9);
+  // xtion2: 10 mm on the 96 even frames the fusion has, 120 mm on the 120 odd ones: median 120.
+  EXPECT_EQ(fused.to_sensors[1].count, 216);
+  EXPECT_NEAR(fused.to_sensors[1].median, 0.12, 1e-9);
+  EXPECT_TRUE(result.rows[0].truth_free->to_sensors.empty());
+  // The truth-free rows are the same with the truth.
+  EvaluationOptions options;
+  options.fixed_latency = 0.0;
+  const eval::EvaluationResult with_truth = makeSession(options, 0.0).result();
+  EXPECT_DOUBLE_EQ(row(with_truth, "xtion2").truth_free->steadiness.jitter,
+                   result.rows[1].truth_free->steadiness.jitter);
 }
