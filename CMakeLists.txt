@@ -324,6 +324,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_import_bag PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+  # Real data: the KERAAL Kinect v2 + MoCap recordings of ../shared, imported, fused, evaluated.
+  catkin_add_gtest(test_keraal test/ros/test_keraal.cpp)
+  target_link_libraries(test_keraal skeleton_fusion_bag_tools gtest_main)
+  target_include_directories(test_keraal PRIVATE test/support)  # temp_dir.h
+  target_compile_definitions(test_keraal PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
   catkin_add_gtest(test_bag_fusion test/ros/test_bag_fusion.cpp)
   target_link_libraries(test_bag_fusion skeleton_fusion_bag_tools gtest_main)
   target_compile_definitions(test_bag_fusion PRIVATE
