@@ -119,6 +119,22 @@ Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg) {
   return transform;
 }
 
+geometry_msgs::Transform toMsg(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation) {
+  geometry_msgs::Transform msg;
+  msg.translation.x = translation.x();
+  msg.translation.y = translation.y();
+  msg.translation.z = translation.z();
+  msg.rotation.x = rotation.x();
+  msg.rotation.y = rotation.y();
+  msg.rotation.z = rotation.z();
+  msg.rotation.w = rotation.w();
+  return msg;
+}
+
+geometry_msgs::Transform toMsg(const Eigen::Isometry3d& child_to_parent) {
+  return toMsg(child_to_parent.translation(), Eigen::Quaterniond(child_to_parent.rotation()));
+}
+
 std::string maskCameraMismatch(int mask_width, int mask_height, int camera_width, int camera_height) {
   // Cross-multiplied: the two aspect ratios differ by more than a pixel of the larger side.
   const long difference = std::labs(static_cast<long>(mask_width) * camera_height -

@@ -405,14 +405,7 @@ void FusionRos::fuse(Group&& group) {
       geometry_msgs::TransformStamped transform;
       transform.header = header;
       transform.child_frame_id = tf_prefix_ + core::jointName(joint) + suffix;
-      transform.transform.translation.x = output.skeleton.positions[joint].x();
-      transform.transform.translation.y = output.skeleton.positions[joint].y();
-      transform.transform.translation.z = output.skeleton.positions[joint].z();
-      const Eigen::Quaterniond& rotation = frames.orientations[joint];
-      transform.transform.rotation.x = rotation.x();
-      transform.transform.rotation.y = rotation.y();
-      transform.transform.rotation.z = rotation.z();
-      transform.transform.rotation.w = rotation.w();
+      transform.transform = toMsg(output.skeleton.positions[joint], frames.orientations[joint]);
       joints.push_back(transform);
     }
     if (want_markers) {

@@ -19,18 +19,11 @@ namespace {
 geometry_msgs::TransformStamped transformMessage(const Eigen::Isometry3d& child_to_parent,
                                                  const std::string& parent,
                                                  const std::string& child, const ros::Time& stamp) {
-  const Eigen::Quaterniond rotation(child_to_parent.rotation());
   geometry_msgs::TransformStamped transform;
   transform.header.stamp = stamp;
   transform.header.frame_id = parent;
   transform.child_frame_id = child;
-  transform.transform.translation.x = child_to_parent.translation().x();
-  transform.transform.translation.y = child_to_parent.translation().y();
-  transform.transform.translation.z = child_to_parent.translation().z();
-  transform.transform.rotation.x = rotation.x();
-  transform.transform.rotation.y = rotation.y();
-  transform.transform.rotation.z = rotation.z();
-  transform.transform.rotation.w = rotation.w();
+  transform.transform = toMsg(child_to_parent);
   return transform;
 }
 

@@ -95,19 +95,11 @@ std::vector<geometry_msgs::TransformStamped> sensorTransforms(const sim::RigConf
                                                               const ros::Time& stamp) {
   std::vector<geometry_msgs::TransformStamped> transforms;
   for (const sim::SensorConfig& sensor : rig.sensors) {
-    const Eigen::Isometry3d camera_to_world = sensor.camera().worldToCamera().inverse();
-    const Eigen::Quaterniond rotation(camera_to_world.rotation());
     geometry_msgs::TransformStamped transform;
     transform.header.stamp = stamp;
     transform.header.frame_id = rig.world_frame;
     transform.child_frame_id = sensor.opticalFrame();
-    transform.transform.translation.x = camera_to_world.translation().x();
-    transform.transform.translation.y = camera_to_world.translation().y();
-    transform.transform.translation.z = camera_to_world.translation().z();
-    transform.transform.rotation.x = rotation.x();
-    transform.transform.rotation.y = rotation.y();
-    transform.transform.rotation.z = rotation.z();
-    transform.transform.rotation.w = rotation.w();
+    transform.transform = toMsg(sensor.camera().worldToCamera().inverse());
     transforms.push_back(transform);
   }
   return transforms;

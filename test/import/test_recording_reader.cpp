@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "skeleton_fusion/import/recording_reader.h"
+#include "package_data.h"
 #include "temp_dir.h"
 
 using namespace skeleton_fusion;
@@ -15,9 +16,7 @@ using core::Skeleton;
 
 namespace {
 
-std::string configFile(const std::string& name) {
-  return std::string(SKELETON_FUSION_SOURCE_DIR) + "/config/" + name;
-}
+std::string configFile(const std::string& name) { return test::packageConfigFile(name); }
 
 // Every joint from source B but head (A), neck (mean of A and B) and left_hip (none).
 std::string twoSourceMap(const std::string& confidence) {
@@ -55,12 +54,7 @@ void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected) 
   EXPECT_LT((actual - expected).norm(), 1e-9) << actual.transpose() << " vs " << expected.transpose();
 }
 
-// The KERAAL sample: ../shared beside the repository, or $SKELETON_FUSION_KERAAL_DIR.
-std::filesystem::path keraalDirectory() {
-  const char* from_environment = std::getenv("SKELETON_FUSION_KERAAL_DIR");
-  return from_environment != nullptr ? std::filesystem::path(from_environment)
-                                     : std::filesystem::path(SKELETON_FUSION_SOURCE_DIR "/../shared/data/real/keraal");
-}
+using skeleton_fusion::test::keraalDirectory;
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/import_bag.h"
+#include "package_data.h"
 #include "temp_dir.h"
 
 using namespace skeleton_fusion;
@@ -20,15 +21,9 @@ using namespace skeleton_fusion::import;
 
 namespace {
 
-std::string configFile(const std::string& name) {
-  return std::string(SKELETON_FUSION_SOURCE_DIR) + "/config/" + name;
-}
+using test::keraalDirectory;
 
-std::filesystem::path keraalDirectory() {
-  const char* from_environment = std::getenv("SKELETON_FUSION_KERAAL_DIR");
-  return from_environment != nullptr ? std::filesystem::path(from_environment)
-                                     : std::filesystem::path(SKELETON_FUSION_SOURCE_DIR "/../shared/data/real/keraal");
-}
+std::string configFile(const std::string& name) { return test::packageConfigFile(name); }
 
 const std::string kOneSourceFormat =
     "columns: {stride: 3}\nrate: 10\n"

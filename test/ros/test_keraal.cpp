@@ -20,21 +20,16 @@
 #include "skeleton_fusion/ros/bag_evaluation.h"
 #include "skeleton_fusion/ros/bag_fusion.h"
 #include "skeleton_fusion/ros/import_bag.h"
+#include "package_data.h"
 #include "temp_dir.h"
 
 namespace sf = skeleton_fusion;
 
 namespace {
 
-std::string configFile(const std::string& name) {
-  return std::string(SKELETON_FUSION_SOURCE_DIR) + "/config/" + name;
-}
+using sf::test::keraalDirectory;
 
-std::filesystem::path keraalDirectory() {
-  const char* from_environment = std::getenv("SKELETON_FUSION_KERAAL_DIR");
-  return from_environment != nullptr ? std::filesystem::path(from_environment)
-                                     : std::filesystem::path(SKELETON_FUSION_SOURCE_DIR "/../shared/data/real/keraal");
-}
+std::string configFile(const std::string& name) { return sf::test::packageConfigFile(name); }
 
 struct RowFigures {
   double mpjpe_mm = 0.0;

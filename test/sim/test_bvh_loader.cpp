@@ -16,6 +16,7 @@
 #include "skeleton_fusion/sim/bvh_loader.h"
 #include "skeleton_fusion/sim/motion_source.h"
 #include "skeleton_fusion/sim/simulation_spec.h"
+#include "package_data.h"
 #include "temp_dir.h"
 
 using namespace skeleton_fusion;
@@ -27,11 +28,7 @@ namespace {
 // ---- Helpers -----------------------------------------------------------------------------
 
 fs::path cmuDirectory() {
-  const char* from_environment = std::getenv("SKELETON_FUSION_CMU_DIR");
-  // By default ../shared beside the repository (the symlinked workspace path resolves there too).
-  return from_environment != nullptr
-             ? fs::path(from_environment)
-             : fs::path(SKELETON_FUSION_SOURCE_DIR "/../shared/data/mocap/cmu");
+  return skeleton_fusion::test::sharedDataDirectory("mocap/cmu", "SKELETON_FUSION_CMU_DIR");
 }
 
 // Every *.bvh of the CMU directory, sorted; empty when the directory does not exist.

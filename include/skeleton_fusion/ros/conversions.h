@@ -42,6 +42,9 @@ std::map<int, core::BinaryMask> masksFromLabelImage(const sensor_msgs::Image& im
 sensor_msgs::Image rgbImageToMsg(const cv::Mat& rgb, const std_msgs::Header& header);
 
 Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg);
+// The other way: a child frame's pose in its parent (what a TransformStamped carries).
+geometry_msgs::Transform toMsg(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation);
+geometry_msgs::Transform toMsg(const Eigen::Isometry3d& child_to_parent);
 
 // What sensorInputFromMessages refused of a capture, without refusing the capture.
 struct CaptureProblems {
