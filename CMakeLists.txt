@@ -30,9 +30,10 @@ set(SKELETON_FUSION_LIBRARIES
   skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver
   skeleton_fusion_params_file skeleton_fusion_ros_common skeleton_fusion_fusion_ros
   skeleton_fusion_sim_ros skeleton_fusion_eval_ros skeleton_fusion_driver_ros
-  skeleton_fusion_bag_tools)
+  skeleton_fusion_bag_tools skeleton_fusion_adapters skeleton_fusion_adapters_ros)
 set(SKELETON_FUSION_NODELETS
-  skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet)
+  skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet
+  skeleton_fusion_azure_kinect_adapter_nodelet skeleton_fusion_openni_tracker_adapter_nodelet)
 set(SKELETON_FUSION_EXECUTABLES
   fusion_node simulator_node xtion_driver_node rig_tf_node evaluation_node
   simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas)
@@ -123,6 +124,13 @@ target_include_directories(skeleton_fusion_driver SYSTEM PRIVATE ${OPENNI2_INCLU
 target_link_libraries(skeleton_fusion_driver skeleton_fusion_core ${OPENNI2_LIBRARIES}
   ${CMAKE_DL_LIBS})
 
+# --- Adapters' conversion cores: ROS-free. Other trackers' output as this package's skeletons
+# and masks (Azure Kinect body tracking, openni_tracker's TF frames), through joint maps.
+add_library(skeleton_fusion_adapters
+  src/adapters/azure_kinect_bodies.cpp
+  src/adapters/openni_tracker_frames.cpp)
+target_link_libraries(skeleton_fusion_adapters skeleton_fusion_joint_map_file)
+
 # --- ROS layer, one library per component ------------------------------------------------------
 # What every component shares: message conversions, markers, parameter reading, package files.
 add_library(skeleton_fusion_ros_common
@@ -163,6 +171,13 @@ add_library(skeleton_fusion_driver_ros src/ros/xtion_driver_ros.cpp)
 target_link_libraries(skeleton_fusion_driver_ros skeleton_fusion_ros_common skeleton_fusion_driver
   ${tf2_ros_LIBRARIES} ${std_srvs_LIBRARIES} ${diagnostic_updater_LIBRARIES})
 
+# The adapters (AzureKinectAdapterNodelet, OpenniTrackerAdapterNodelet).
+add_library(skeleton_fusion_adapters_ros
+  src/ros/azure_kinect_adapter_ros.cpp
+  src/ros/openni_tracker_adapter_ros.cpp)
+target_link_libraries(skeleton_fusion_adapters_ros skeleton_fusion_ros_common
+  skeleton_fusion_adapters ${tf2_ros_LIBRARIES})
+
 # The bag tools (simulate_rig, fuse_bag, evaluate): rosbag.
 add_library(skeleton_fusion_bag_tools
   src/ros/simulation_bag.cpp
@@ -178,6 +193,13 @@ add_library(skeleton_fusion_simulator_nodelet src/nodelets/simulator_nodelet.cpp
 target_link_libraries(skeleton_fusion_simulator_nodelet skeleton_fusion_sim_ros ${nodelet_LIBRARIES})
 add_library(skeleton_fusion_driver_nodelet src/nodelets/xtion_driver_nodelet.cpp)
 target_link_libraries(skeleton_fusion_driver_nodelet skeleton_fusion_driver_ros ${nodelet_LIBRARIES})
+add_library(skeleton_fusion_azure_kinect_adapter_nodelet src/nodelets/azure_kinect_adapter_nodelet.cpp)
+target_link_libraries(skeleton_fusion_azure_kinect_adapter_nodelet skeleton_fusion_adapters_ros
+  ${nodelet_LIBRARIES})
+add_library(skeleton_fusion_openni_tracker_adapter_nodelet
+  src/nodelets/openni_tracker_adapter_nodelet.cpp)
+target_link_libraries(skeleton_fusion_openni_tracker_adapter_nodelet skeleton_fusion_adapters_ros
+  ${nodelet_LIBRARIES})
 
 add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node skeleton_fusion_fusion_ros)
@@ -277,6 +299,14 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_nite2_library fake_nite2)
   target_compile_definitions(test_nite2_library PRIVATE
     FAKE_NITE2_PATH="$<TARGET_FILE:fake_nite2>")
+
+  # Adapters' cores: hand-made markers, index maps and TF frames, the package's joint maps.
+  foreach(adapter_test test_azure_kinect_bodies test_openni_tracker_frames)
+    catkin_add_gtest(${adapter_test} test/adapters/${adapter_test}.cpp)
+    target_link_libraries(${adapter_test} skeleton_fusion_adapters gtest_main)
+    target_compile_definitions(${adapter_test} PRIVATE
+      SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
 
   # ROS layer unit test (message types, no master).
   catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)

@@ -20,4 +20,18 @@
         is installed (loaded at run time), else user masks from the depth; camera_info.</description>
     </class>
   </library>
+  <library path="lib/libskeleton_fusion_azure_kinect_adapter_nodelet">
+    <class name="skeleton_fusion/AzureKinectAdapterNodelet"
+           type="skeleton_fusion::AzureKinectAdapterNodelet" base_class_type="nodelet::Nodelet">
+      <description>The Azure Kinect ROS driver's body tracking (body_tracking_data markers,
+        body_index_map) as a sensor's skeletons, user mask and camera_info.</description>
+    </class>
+  </library>
+  <library path="lib/libskeleton_fusion_openni_tracker_adapter_nodelet">
+    <class name="skeleton_fusion/OpenniTrackerAdapterNodelet"
+           type="skeleton_fusion::OpenniTrackerAdapterNodelet" base_class_type="nodelet::Nodelet">
+      <description>openni_tracker / openni2_tracker's per-user TF joint frames as a sensor's
+        skeletons.</description>
+    </class>
+  </library>
 </class_libraries>
