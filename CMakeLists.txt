@@ -378,6 +378,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_xtion_shared_nite ${catkin_LIBRARIES} gtest)
   add_dependencies(test_xtion_shared_nite fake_nite2 ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(test_xtion_shared_nite PRIVATE include)
+  # The adapters on synthetic upstream messages (python test nodes).
+  add_rostest(test/ros/azure_kinect_adapter.test
+    DEPENDENCIES skeleton_fusion_azure_kinect_adapter_nodelet ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/ros/openni_tracker_adapter.test
+    DEPENDENCIES skeleton_fusion_openni_tracker_adapter_nodelet ${PROJECT_NAME}_generate_messages_py)
   add_rostest_gtest(test_sensor_loss test/ros/fusion_sensor_loss.test test/ros/test_sensor_loss.cpp)
   target_link_libraries(test_sensor_loss skeleton_fusion_ros_common ${catkin_LIBRARIES} gtest)
 
