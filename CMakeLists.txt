@@ -117,6 +117,7 @@ target_link_libraries(skeleton_fusion_eval skeleton_fusion_core)
 add_library(skeleton_fusion_driver
   src/driver/depth_user_segmenter.cpp
   src/driver/device_clock.cpp
+  src/driver/external_skeleton_labels.cpp
   src/driver/nite2_library.cpp
   src/driver/nite2_user_tracker.cpp
   src/driver/openni2_device.cpp)
@@ -291,7 +292,7 @@ if(CATKIN_ENABLE_TESTING)
   set_target_properties(fake_nite2 PROPERTIES OUTPUT_NAME NiTE2
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_nite2)
   foreach(driver_test test_depth_user_segmenter test_device_clock test_nite2_library
-      test_openni2_device)
+      test_openni2_device test_external_skeleton_labels)
     catkin_add_gtest(${driver_test} test/driver/${driver_test}.cpp)
     target_link_libraries(${driver_test} skeleton_fusion_driver gtest_main)
   endforeach()
@@ -383,6 +384,9 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES skeleton_fusion_azure_kinect_adapter_nodelet ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/ros/openni_tracker_adapter.test
     DEPENDENCIES skeleton_fusion_openni_tracker_adapter_nodelet ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/ros/xtion_external_skeletons.test
+    DEPENDENCIES skeleton_fusion_openni_tracker_adapter_nodelet skeleton_fusion_driver_nodelet
+      ${PROJECT_NAME}_generate_messages_py)
   add_rostest_gtest(test_sensor_loss test/ros/fusion_sensor_loss.test test/ros/test_sensor_loss.cpp)
   target_link_libraries(test_sensor_loss skeleton_fusion_ros_common ${catkin_LIBRARIES} gtest)
 

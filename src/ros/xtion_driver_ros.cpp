@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "skeleton_fusion/core/pinhole_camera.h"
+#include "skeleton_fusion/driver/external_skeleton_labels.h"
 #include "skeleton_fusion/driver/nite2_library.h"
 #include "skeleton_fusion/driver/nite2_user_tracker.h"
 #include "skeleton_fusion/ros/conversions.h"
@@ -281,6 +282,17 @@ void XtionDriverRos::capture() {
     if (external_ && std::abs((external_->header.stamp - stamp).toSec()) <= external_max_age_) {
       skeletons.skeletons = external_->skeletons;
     }
+  }
+  if (!skeletons.skeletons.empty()) {
+    // The detector's user ids are its own: each skeleton takes the label of the segmentation's
+    // user under its joints (0, fused without a mask, when none).
+    std::vector<core::Skeleton> in_optical;
+    for (const Skeleton& skeleton : skeletons.skeletons) in_optical.push_back(fromMsg(skeleton));
+    const std::vector<uint16_t> ids = driver::maskLabelsOfSkeletons(
+        in_optical, labels,
+        core::intrinsicsFromFieldOfView(device_.horizontalFieldOfView(),
+                                        device_.verticalFieldOfView(), depth_.width, depth_.height));
+    for (size_t s = 0; s < ids.size(); ++s) skeletons.skeletons[s].user_id = ids[s];
   }
   publish(stamp, labels, depth_.width, depth_.height, std::move(skeletons), depth_);
 }

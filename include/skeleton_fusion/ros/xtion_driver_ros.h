@@ -5,7 +5,10 @@
 // Skeletons and the user mask come from NiTE2 when it can be loaded (driver/nite2_library.h:
 // ~nite2_path, then $NITE2, $NITE2_REDIST64, the loader's path); otherwise the mask comes from
 // the depth alone (driver/depth_user_segmenter.h) and the skeletons, if ~external_skeletons
-// names a topic, from another detector, re-published in this sensor's frame with each capture.
+// names a topic, from another detector (any SkeletonArray, e.g. an adapter's: its frame moved to
+// this sensor's optical frame by tf2 at its stamp), re-published with each capture within
+// ~external_max_age of its stamp, each skeleton's user_id replaced by the label of the depth
+// mask's user under most of its joints (driver/external_skeleton_labels.h; 0 when none).
 // Everything device-side runs on a thread of its own: the constructor (a nodelet's onInit)
 // only reads parameters and starts it; the thread opens the device, retries every second
 // while it cannot, and reopens a device that was unplugged. Nothing calls exit().
