@@ -15,7 +15,8 @@
 // Until a depth camera_info has come, only skeletons are published.
 // Frame: the output frame is ~output_frame, else the camera_info's, else the markers'
 // (depth_camera_link, an optical frame: x right, y down, z forward); joints in another frame
-// are moved to it by tf2 at their stamp.
+// are moved to it by tf2 at their stamp. With masks, ~output_frame must be the depth camera's
+// optical frame under another name: the mask is that camera's image.
 //
 // Parameters (private): ~joint_map (the package's config/joint_map_azure_kinect.yaml: 32 K4ABT
 // joints -> 15), ~confidence (1.0: of every joint, (0, 1]; the markers carry no K4ABT
