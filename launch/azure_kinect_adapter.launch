@@ -21,15 +21,16 @@
     <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="$(arg sensor)_adapter_manager"
           args="manager" output="screen"/>
   </group>
+  <!-- Topic names are parameters, resolved in this file's namespace whichever manager runs the
+       nodelet (a nodelet's own node handle takes its manager's namespace, where remappings
+       made here do not apply). -->
   <node pkg="nodelet" type="nodelet" name="$(arg sensor)_adapter" output="screen"
         args="load skeleton_fusion/AzureKinectAdapterNodelet $(arg manager_path)">
-    <remap from="body_tracking_data" to="$(arg driver_prefix)body_tracking_data"/>
-    <remap from="body_index_map" to="$(arg driver_prefix)body_index_map/image_raw"/>
-    <remap from="depth/camera_info" to="$(arg driver_prefix)depth/camera_info"/>
-    <remap from="skeletons" to="$(arg sensor)/skeletons"/>
-    <remap from="user_mask" to="$(arg sensor)/user_mask"/>
-    <remap from="camera_info" to="$(arg sensor)/camera_info"/>
     <rosparam subst_value="true">
+      sensor_name: $(arg sensor)
+      body_tracking_topic: $(arg driver_prefix)body_tracking_data
+      body_index_map_topic: $(arg driver_prefix)body_index_map/image_raw
+      camera_info_topic: $(arg driver_prefix)depth/camera_info
       joint_map: "$(arg joint_map)"
       confidence: $(arg confidence)
       use_body_index_map: $(arg use_body_index_map)

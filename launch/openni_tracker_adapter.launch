@@ -21,8 +21,8 @@
   </group>
   <node pkg="nodelet" type="nodelet" name="$(arg sensor)_adapter" output="screen"
         args="load skeleton_fusion/OpenniTrackerAdapterNodelet $(arg manager_path)">
-    <remap from="skeletons" to="$(arg sensor)/skeletons"/>
     <rosparam subst_value="true">
+      sensor_name: $(arg sensor)
       joint_map: "$(arg joint_map)"
       tf_prefix: "$(arg tf_prefix)"
       parent_frame: "$(arg parent_frame)"

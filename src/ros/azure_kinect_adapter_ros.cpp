@@ -10,6 +10,7 @@
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/package_files.h"
 #include "skeleton_fusion/ros/param_reading.h"
+#include "skeleton_fusion/ros/topic_names.h"
 
 namespace skeleton_fusion {
 
@@ -43,9 +44,6 @@ std::string labelImageProblem(const sensor_msgs::Image& map) {
   return "";
 }
 
-std::string withoutLeadingSlash(const std::string& frame) {
-  return !frame.empty() && frame.front() == '/' ? frame.substr(1) : frame;
-}
 
 }  // namespace
 
@@ -66,18 +64,25 @@ AzureKinectAdapterRos::AzureKinectAdapterRos(ros::NodeHandle nh, ros::NodeHandle
   output_frame_ = withoutLeadingSlash(stringParam(pnh_, "output_frame", ""));
   queue_size_ = integerParam(pnh_, "queue_size", queue_size_, 1, 100);
 
+  const std::string sensor = stringParam(pnh_, "sensor_name", "azure1");
+  if (sensor.empty()) throw std::invalid_argument("~sensor_name is empty");
+  const std::string markers_topic = stringParam(pnh_, "body_tracking_topic", "body_tracking_data");
+  const std::string map_topic = stringParam(pnh_, "body_index_map_topic", "body_index_map/image_raw");
+  const std::string info_topic = stringParam(pnh_, "camera_info_topic", "depth/camera_info");
+
+  // Names are resolved in the loader's namespace, whichever manager runs the nodelet.
+  const auto named = [this](const std::string& name) {
+    return nameInNamespaceOf(pnh_.getNamespace(), name);
+  };
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
-  skeletons_publisher_ = nh_.advertise<SkeletonArray>("skeletons", 5);
+  skeletons_publisher_ = nh_.advertise<SkeletonArray>(named(sensor + "/skeletons"), 5);
   if (use_masks_) {
-    mask_publisher_ = nh_.advertise<sensor_msgs::Image>("user_mask", 5);
-    info_publisher_ = nh_.advertise<sensor_msgs::CameraInfo>("camera_info", 5);
-    map_subscriber_ =
-        nh_.subscribe("body_index_map", 5, &AzureKinectAdapterRos::onBodyIndexMap, this);
-    info_subscriber_ =
-        nh_.subscribe("depth/camera_info", 5, &AzureKinectAdapterRos::onCameraInfo, this);
+    mask_publisher_ = nh_.advertise<sensor_msgs::Image>(named(sensor + "/user_mask"), 5);
+    info_publisher_ = nh_.advertise<sensor_msgs::CameraInfo>(named(sensor + "/camera_info"), 5);
+    map_subscriber_ = nh_.subscribe(named(map_topic), 5, &AzureKinectAdapterRos::onBodyIndexMap, this);
+    info_subscriber_ = nh_.subscribe(named(info_topic), 5, &AzureKinectAdapterRos::onCameraInfo, this);
   }
-  markers_subscriber_ =
-      nh_.subscribe("body_tracking_data", 5, &AzureKinectAdapterRos::onMarkers, this);
+  markers_subscriber_ = nh_.subscribe(named(markers_topic), 5, &AzureKinectAdapterRos::onMarkers, this);
   ROS_INFO_NAMED(name_, "azure kinect adapter: %s -> %s (joint map %s, %s)",
                  markers_subscriber_.getTopic().c_str(), skeletons_publisher_.getTopic().c_str(),
                  map_file.c_str(),

@@ -9,13 +9,11 @@
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/package_files.h"
 #include "skeleton_fusion/ros/param_reading.h"
+#include "skeleton_fusion/ros/topic_names.h"
 
 namespace skeleton_fusion {
 
 namespace {
-std::string withoutLeadingSlash(const std::string& frame) {
-  return !frame.empty() && frame.front() == '/' ? frame.substr(1) : frame;
-}
 }  // namespace
 
 OpenniTrackerAdapterRos::OpenniTrackerAdapterRos(ros::NodeHandle nh, ros::NodeHandle pnh,
@@ -38,8 +36,13 @@ OpenniTrackerAdapterRos::OpenniTrackerAdapterRos(ros::NodeHandle nh, ros::NodeHa
   }
   pnh_.param("swap_left_right", swap_left_right_, false);
 
+  const std::string sensor = stringParam(pnh_, "sensor_name", "xtion1");
+  if (sensor.empty()) throw std::invalid_argument("~sensor_name is empty");
+
+  // The output is named in the loader's namespace, whichever manager runs the nodelet.
+  const std::string topic = nameInNamespaceOf(pnh_.getNamespace(), sensor + "/skeletons");
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
-  skeletons_publisher_ = nh_.advertise<SkeletonArray>("skeletons", 5);
+  skeletons_publisher_ = nh_.advertise<SkeletonArray>(topic, 5);
   tf_subscriber_ = nh_.subscribe("/tf", 100, &OpenniTrackerAdapterRos::onTf, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { publish(); });
   ROS_INFO_NAMED(name_, "openni tracker adapter: frames %s<joint>_<user> under %s -> %s at %.1f Hz "

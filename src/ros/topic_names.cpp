@@ -17,4 +17,11 @@ std::string skeletonsTopicStem(const std::string& topic) {
   return name.substr(0, name.size() - suffix.size());
 }
 
+std::string nameInNamespaceOf(const std::string& private_namespace, const std::string& name) {
+  if (!name.empty() && name.front() == '/') return name;
+  const size_t slash = private_namespace.find_last_of('/');
+  const std::string parent = slash == std::string::npos ? "" : private_namespace.substr(0, slash);
+  return parent + "/" + name;
+}
+
 }  // namespace skeleton_fusion

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The Azure Kinect adapter on synthetic driver messages: two bodies' 32-joint markers in
 depth_camera_link, a body index map, a depth camera_info in another frame tied to it by a
 static transform. Checks the skeletons (user ids, joints after the joint map and the frame

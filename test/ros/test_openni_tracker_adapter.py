@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The openni_tracker adapter on synthetic TF: the tracker's 15 joint frames of users 1 and 4
 under openni_depth_frame with tf_prefix xtion3/ (openni_tracker's names: head_1, left_hand_1,
 ...), frames of another prefix and of user 5 (published once, then never again), and the
@@ -75,7 +75,8 @@ class OpenniTrackerAdapterTest(unittest.TestCase):
         self.assertTrue(with_users, "no skeletons in 3 s (%d empty arrays)" % len(self.received))
         last = with_users[-1]
         self.assertEqual(last.header.frame_id, OUTPUT)
-        self.assertIn(last.header.stamp, stamps)
+        # The newest joint frame's stamp (to the microsecond: the core keeps seconds as doubles).
+        self.assertLess(min(abs((last.header.stamp - s).to_sec()) for s in stamps), 1e-6)
         self.assertEqual([s.user_id for s in last.skeletons], [1, 4])
         for skeleton in last.skeletons:
             for joint in range(len(JOINTS)):

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The Xtion driver's ~external_skeletons fed by the openni_tracker adapter (Dummy device, no
 NiTE): synthetic tracker TF frames of user 1 under openni_depth_frame become the adapter's
 skeletons in openni_depth_frame, which the driver re-publishes with its captures in

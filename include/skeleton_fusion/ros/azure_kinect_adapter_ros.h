@@ -3,12 +3,14 @@
 // frame, all three with the body frame's stamp. The conversion is adapters/azure_kinect_bodies.h
 // (what the driver publishes, and why, is told there).
 //
-// Subscribes (relative to its namespace; launch/azure_kinect_adapter.launch remaps them from
-// the driver's): body_tracking_data (visualization_msgs/MarkerArray), body_index_map
-// (sensor_msgs/Image mono8, the driver's body_index_map/image_raw) and depth/camera_info.
-// Publishes: skeletons (SkeletonArray: one Skeleton per body, user_id = body id mod 255 + 1),
-// user_mask (mono8, 0 background, else the user_id of the body) and camera_info (the driver's
-// depth camera_info, restamped with the mask's stamp), all three with one stamp and frame.
+// Subscribes ~body_tracking_topic (body_tracking_data: visualization_msgs/MarkerArray),
+// ~body_index_map_topic (body_index_map/image_raw: sensor_msgs/Image mono8) and
+// ~camera_info_topic (depth/camera_info), the driver's. Publishes ~sensor_name/skeletons
+// (SkeletonArray: one Skeleton per body, user_id = body id mod 255 + 1), ~sensor_name/user_mask
+// (mono8, 0 background, else the user_id of the body) and ~sensor_name/camera_info (the
+// driver's depth camera_info, restamped with the mask's stamp), all three with one stamp and
+// frame. Topic names are resolved in the loader's namespace (the parent of the private one),
+// not the manager's: launch/azure_kinect_adapter.launch sets them.
 //
 // Pairing: markers and index map of one body frame carry the same stamp; an empty MarkerArray
 // (nobody tracked: no marker, so no stamp) goes with the next index map without body pixels.
@@ -18,7 +20,8 @@
 // are moved to it by tf2 at their stamp. With masks, ~output_frame must be the depth camera's
 // optical frame under another name: the mask is that camera's image.
 //
-// Parameters (private): ~joint_map (the package's config/joint_map_azure_kinect.yaml: 32 K4ABT
+// Parameters (private): ~sensor_name (azure1), ~body_tracking_topic, ~body_index_map_topic,
+// ~camera_info_topic (as above), ~joint_map (the package's config/joint_map_azure_kinect.yaml: 32 K4ABT
 // joints -> 15), ~confidence (1.0: of every joint, (0, 1]; the markers carry no K4ABT
 // confidence), ~use_body_index_map (true; false: skeletons only, published as the markers
 // come, an empty frame stamped with the arrival time), ~body_index_map_values ("id": the

@@ -4,14 +4,16 @@
 //
 // Subscribes /tf (tf2_msgs/TFMessage) for the trackers' joint frames "<~tf_prefix><joint>_<n>"
 // (joint = a source joint of ~joint_map) child of ~parent_frame. Publishes, every 1/~rate s,
-// skeletons (SkeletonArray, relative to its namespace): one Skeleton per user n with a joint
+// ~sensor_name/skeletons (SkeletonArray; the name resolved in the loader's namespace, the
+// parent of the private one, not the manager's): one Skeleton per user n with a joint
 // updated within ~max_age (user_id = n; fresh joints confidence 1, staler ones 0; positions in
 // ~output_frame, else the parent frame), stamped with the newest joint used (ros::Time::now()
 // when nobody is tracked: an empty array says nobody is seen; no joint newer than the last
 // capture's: nothing is published, a capture goes out once). Joints are moved from the parent
 // frame to ~output_frame by tf2's latest transform (a sensor's mount is static).
 //
-// Parameters (private): ~joint_map (the package's config/joint_map_openni.yaml), ~tf_prefix
+// Parameters (private): ~sensor_name (xtion1), ~joint_map (the package's
+// config/joint_map_openni.yaml), ~tf_prefix
 // ("": the trackers' names as they are; e.g. "xtion1/" when old tf's tf_prefix was set),
 // ~parent_frame ("openni_depth_frame", the trackers' ~camera_frame_id; "" takes any parent),
 // ~output_frame (""), ~rate (30 Hz, up to 120), ~max_age (0.2 s), ~swap_left_right (false).
