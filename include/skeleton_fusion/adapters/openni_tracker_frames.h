@@ -5,8 +5,9 @@
 // TF frame "<joint>_<n>" (head_1, neck_1, torso_1, left_shoulder_1, ..., right_foot_1: NiTE's 15
 // joints, names as msg/Skeleton.msg's) child of ~camera_frame_id (default
 // "openni_depth_frame"), stamped ros::Time::now() at publication, ~30 Hz; openni_tracker also
-// "<joint>" without a number for its default user (not read here). Old tf resolves the names
-// with the node's tf_prefix ("xtion1/head_1"). No confidence is published.
+// "<joint>" without a number for its default user (not read here). The names carry no sensor:
+// several trackers need prefixed names ("xtion1/head_1": old tf's tf_prefix, or a relay).
+// No confidence is published.
 // Positions: both give (Z, -X, Y) / 1000 m of NiTE's (X, Y, Z) mm (openni_tracker negates X then
 // rotates by RPY (90, 0, 90) deg; openni2_tracker swaps Y and Z then rotates by RPY
 // (180, 180, 90) deg), so openni_depth_frame is x forward, y left, z up (a REP 103 body frame,

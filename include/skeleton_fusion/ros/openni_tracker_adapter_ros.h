@@ -14,7 +14,7 @@
 //
 // Parameters (private): ~sensor_name (xtion1), ~joint_map (the package's
 // config/joint_map_openni.yaml), ~tf_prefix
-// ("": the trackers' names as they are; e.g. "xtion1/" when old tf's tf_prefix was set),
+// ("": the trackers' names as they are; e.g. "xtion1/" for prefixed names),
 // ~parent_frame ("openni_depth_frame", the trackers' ~camera_frame_id; "" takes any parent),
 // ~output_frame (""), ~rate (30 Hz, up to 120), ~max_age (0.2 s), ~swap_left_right (false).
 #pragma once
