@@ -113,7 +113,11 @@ target_link_libraries(skeleton_fusion_sim skeleton_fusion_joint_map_file ${YAML_
 # --- Evaluation core: ROS-free. Accuracy against ground truth, the paper's Figure 4 and more. -
 add_library(skeleton_fusion_eval
   src/eval/truth_track.cpp
+  src/eval/percentile.cpp
+  src/eval/steadiness_metrics.cpp
   src/eval/accuracy_metrics.cpp
+  src/eval/rigid_alignment.cpp
+  src/eval/truth_free_figures.cpp
   src/eval/scored_frame.cpp
   src/eval/common_joints.cpp
   src/eval/labelling_recovery.cpp
@@ -307,7 +311,7 @@ if(CATKIN_ENABLE_TESTING)
   # Evaluation core unit tests: hand-made sequences with known answers.
   foreach(eval_test test_truth_track test_accuracy_metrics test_best_sensor test_latency_search
       test_evaluation_report test_evaluation_session test_common_joints test_labelling_recovery
-      test_tracking_metrics)
+      test_tracking_metrics test_rigid_alignment test_truth_free_figures)
     catkin_add_gtest(${eval_test} test/eval/${eval_test}.cpp)
     target_link_libraries(${eval_test} skeleton_fusion_eval skeleton_fusion_test_support gtest_main)
   endforeach()
@@ -349,6 +353,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_import_bag skeleton_fusion_bag_tools gtest_main)
   target_include_directories(test_import_bag PRIVATE test/support)  # temp_dir.h
   target_compile_definitions(test_import_bag PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  # Real data: the KERAAL Kinect v2 + MoCap recordings of ../shared, imported, fused, evaluated.
+  catkin_add_gtest(test_keraal test/ros/test_keraal.cpp)
+  target_link_libraries(test_keraal skeleton_fusion_bag_tools gtest_main)
+  target_include_directories(test_keraal PRIVATE test/support)  # temp_dir.h
+  target_compile_definitions(test_keraal PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_bag_fusion test/ros/test_bag_fusion.cpp)
@@ -394,6 +405,7 @@ if(CATKIN_ENABLE_TESTING)
   configure_file(test/ros/fusion_playback.test.in ${CMAKE_CURRENT_BINARY_DIR}/fusion_playback.test @ONLY)
   add_rostest(${CMAKE_CURRENT_BINARY_DIR}/fusion_playback.test DEPENDENCIES test_fusion_graph playback_bag)
   add_rostest(test/ros/fusion_one_sensor.test DEPENDENCIES test_fusion_graph)
+  add_rostest(test/ros/fusion_mixed_rig.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_two_people.test DEPENDENCIES test_fusion_graph)
   add_rostest(test/ros/fusion_ten_sensors.test DEPENDENCIES test_fusion_graph)
   add_rostest_gtest(test_evaluation_sources test/ros/evaluation_sources.test
