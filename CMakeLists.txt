@@ -336,6 +336,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(adapter_test test_azure_kinect_bodies test_openni_tracker_frames)
     catkin_add_gtest(${adapter_test} test/adapters/${adapter_test}.cpp)
     target_link_libraries(${adapter_test} skeleton_fusion_adapters gtest_main)
+    target_include_directories(${adapter_test} PRIVATE test/support)  # package_data.h
     target_compile_definitions(${adapter_test} PRIVATE
       SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()

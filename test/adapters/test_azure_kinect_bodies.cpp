@@ -6,13 +6,14 @@
 
 #include "skeleton_fusion/adapters/azure_kinect_bodies.h"
 #include "skeleton_fusion/config/joint_map_file.h"
+#include "package_data.h"
 
 using namespace skeleton_fusion;
 using namespace skeleton_fusion::adapters;
 
 namespace {
 
-const std::string kAzureMap = SKELETON_FUSION_SOURCE_DIR "/config/joint_map_azure_kinect.yaml";
+const std::string kAzureMap = test::packageConfigFile("joint_map_azure_kinect.yaml");
 constexpr int kK4abtJoints = 32;
 // K4ABT joint indices (k4abt_joint_id_t).
 constexpr int kSpineNavel = 1, kSpineChest = 2, kShoulderLeft = 5, kWristLeft = 7,

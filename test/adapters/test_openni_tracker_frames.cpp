@@ -4,12 +4,13 @@
 
 #include "skeleton_fusion/adapters/openni_tracker_frames.h"
 #include "skeleton_fusion/config/joint_map_file.h"
+#include "package_data.h"
 
 using namespace skeleton_fusion;
 using namespace skeleton_fusion::adapters;
 
 namespace {
-const std::string kOpenniMap = SKELETON_FUSION_SOURCE_DIR "/config/joint_map_openni.yaml";
+const std::string kOpenniMap = test::packageConfigFile("joint_map_openni.yaml");
 }
 
 TEST(OpenniTrackerFrames, NumberedJointFramesAreParsed) {
