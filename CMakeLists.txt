@@ -30,9 +30,10 @@ set(SKELETON_FUSION_LIBRARIES
   skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver
   skeleton_fusion_params_file skeleton_fusion_joint_map_file skeleton_fusion_import skeleton_fusion_ros_common skeleton_fusion_fusion_ros
   skeleton_fusion_sim_ros skeleton_fusion_eval_ros skeleton_fusion_driver_ros
-  skeleton_fusion_bag_tools)
+  skeleton_fusion_bag_tools skeleton_fusion_adapters skeleton_fusion_adapters_ros)
 set(SKELETON_FUSION_NODELETS
-  skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet)
+  skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet
+  skeleton_fusion_azure_kinect_adapter_nodelet skeleton_fusion_openni_tracker_adapter_nodelet)
 set(SKELETON_FUSION_EXECUTABLES
   fusion_node simulator_node xtion_driver_node rig_tf_node evaluation_node
   simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas import_skeletons)
@@ -131,12 +132,20 @@ target_link_libraries(skeleton_fusion_eval skeleton_fusion_core)
 add_library(skeleton_fusion_driver
   src/driver/depth_user_segmenter.cpp
   src/driver/device_clock.cpp
+  src/driver/external_skeleton_labels.cpp
   src/driver/nite2_library.cpp
   src/driver/nite2_user_tracker.cpp
   src/driver/openni2_device.cpp)
 target_include_directories(skeleton_fusion_driver SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIRS})
 target_link_libraries(skeleton_fusion_driver skeleton_fusion_core ${OPENNI2_LIBRARIES}
   ${CMAKE_DL_LIBS})
+
+# --- Adapters' conversion cores: ROS-free. Other trackers' output as this package's skeletons
+# and masks (Azure Kinect body tracking, openni_tracker's TF frames), through joint maps.
+add_library(skeleton_fusion_adapters
+  src/adapters/azure_kinect_bodies.cpp
+  src/adapters/openni_tracker_frames.cpp)
+target_link_libraries(skeleton_fusion_adapters skeleton_fusion_joint_map_file)
 
 # --- ROS layer, one library per component ------------------------------------------------------
 # What every component shares: message conversions, markers, parameter reading, package files.
@@ -178,6 +187,13 @@ add_library(skeleton_fusion_driver_ros src/ros/xtion_driver_ros.cpp)
 target_link_libraries(skeleton_fusion_driver_ros skeleton_fusion_ros_common skeleton_fusion_driver
   ${tf2_ros_LIBRARIES} ${std_srvs_LIBRARIES} ${diagnostic_updater_LIBRARIES})
 
+# The adapters (AzureKinectAdapterNodelet, OpenniTrackerAdapterNodelet).
+add_library(skeleton_fusion_adapters_ros
+  src/ros/azure_kinect_adapter_ros.cpp
+  src/ros/openni_tracker_adapter_ros.cpp)
+target_link_libraries(skeleton_fusion_adapters_ros skeleton_fusion_ros_common
+  skeleton_fusion_adapters ${tf2_ros_LIBRARIES})
+
 # The bag tools (simulate_rig, fuse_bag, evaluate): rosbag.
 add_library(skeleton_fusion_bag_tools
   src/ros/simulation_bag.cpp
@@ -194,6 +210,13 @@ add_library(skeleton_fusion_simulator_nodelet src/nodelets/simulator_nodelet.cpp
 target_link_libraries(skeleton_fusion_simulator_nodelet skeleton_fusion_sim_ros ${nodelet_LIBRARIES})
 add_library(skeleton_fusion_driver_nodelet src/nodelets/xtion_driver_nodelet.cpp)
 target_link_libraries(skeleton_fusion_driver_nodelet skeleton_fusion_driver_ros ${nodelet_LIBRARIES})
+add_library(skeleton_fusion_azure_kinect_adapter_nodelet src/nodelets/azure_kinect_adapter_nodelet.cpp)
+target_link_libraries(skeleton_fusion_azure_kinect_adapter_nodelet skeleton_fusion_adapters_ros
+  ${nodelet_LIBRARIES})
+add_library(skeleton_fusion_openni_tracker_adapter_nodelet
+  src/nodelets/openni_tracker_adapter_nodelet.cpp)
+target_link_libraries(skeleton_fusion_openni_tracker_adapter_nodelet skeleton_fusion_adapters_ros
+  ${nodelet_LIBRARIES})
 
 add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node skeleton_fusion_fusion_ros)
@@ -300,7 +323,7 @@ if(CATKIN_ENABLE_TESTING)
   set_target_properties(fake_nite2 PROPERTIES OUTPUT_NAME NiTE2
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_nite2)
   foreach(driver_test test_depth_user_segmenter test_device_clock test_nite2_library
-      test_openni2_device)
+      test_openni2_device test_external_skeleton_labels)
     catkin_add_gtest(${driver_test} test/driver/${driver_test}.cpp)
     target_link_libraries(${driver_test} skeleton_fusion_driver gtest_main)
   endforeach()
@@ -308,6 +331,15 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_nite2_library fake_nite2)
   target_compile_definitions(test_nite2_library PRIVATE
     FAKE_NITE2_PATH="$<TARGET_FILE:fake_nite2>")
+
+  # Adapters' cores: hand-made markers, index maps and TF frames, the package's joint maps.
+  foreach(adapter_test test_azure_kinect_bodies test_openni_tracker_frames)
+    catkin_add_gtest(${adapter_test} test/adapters/${adapter_test}.cpp)
+    target_link_libraries(${adapter_test} skeleton_fusion_adapters gtest_main)
+    target_include_directories(${adapter_test} PRIVATE test/support)  # package_data.h
+    target_compile_definitions(${adapter_test} PRIVATE
+      SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
 
   # ROS layer unit test (message types, no master).
   catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)
@@ -394,6 +426,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_xtion_shared_nite ${catkin_LIBRARIES} gtest)
   add_dependencies(test_xtion_shared_nite fake_nite2 ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(test_xtion_shared_nite PRIVATE include)
+  # The adapters on synthetic upstream messages (python test nodes).
+  add_rostest(test/ros/azure_kinect_adapter.test
+    DEPENDENCIES skeleton_fusion_azure_kinect_adapter_nodelet ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/ros/openni_tracker_adapter.test
+    DEPENDENCIES skeleton_fusion_openni_tracker_adapter_nodelet ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/ros/xtion_external_skeletons.test
+    DEPENDENCIES skeleton_fusion_openni_tracker_adapter_nodelet skeleton_fusion_driver_nodelet
+      ${PROJECT_NAME}_generate_messages_py)
   add_rostest_gtest(test_sensor_loss test/ros/fusion_sensor_loss.test test/ros/test_sensor_loss.cpp)
   target_link_libraries(test_sensor_loss skeleton_fusion_ros_common ${catkin_LIBRARIES} gtest)
 
