@@ -199,7 +199,8 @@ add_library(skeleton_fusion_bag_tools
   src/ros/simulation_bag.cpp
   src/ros/bag_fusion.cpp
   src/ros/bag_evaluation.cpp
-  src/ros/import_bag.cpp)
+  src/ros/import_bag.cpp
+  src/ros/bag_file.cpp)
 target_link_libraries(skeleton_fusion_bag_tools skeleton_fusion_sim_ros skeleton_fusion_eval_ros
   skeleton_fusion_params_file skeleton_fusion_import ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
 
@@ -362,6 +363,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_keraal PRIVATE test/support)  # temp_dir.h
   target_compile_definitions(test_keraal PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  # Files that are not readable bags: refused saying what and what to do.
+  catkin_add_gtest(test_bag_file test/ros/test_bag_file.cpp)
+  target_link_libraries(test_bag_file skeleton_fusion_bag_tools gtest_main)
+  target_include_directories(test_bag_file PRIVATE test/support)  # temp_dir.h
 
   catkin_add_gtest(test_bag_fusion test/ros/test_bag_fusion.cpp)
   target_link_libraries(test_bag_fusion skeleton_fusion_bag_tools gtest_main)

@@ -14,6 +14,7 @@
 #include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/topic_names.h"
+#include "skeleton_fusion/ros/bag_file.h"
 
 namespace skeleton_fusion {
 
@@ -43,7 +44,8 @@ std::string topicsOf(const rosbag::Bag& bag) {
 
 BagEvaluation evaluateBag(const BagEvaluationOptions& options,
                           const std::function<void(long, long)>& progress) {
-  rosbag::Bag bag(options.bag, rosbag::bagmode::Read);
+  rosbag::Bag bag;
+  openBagForReading(options.bag, &bag);
   tf2::BufferCore transforms(ros::Duration(24 * 3600.0));
   for (const rosbag::MessageInstance& message : rosbag::View(bag, rosbag::TopicQuery("/tf_static"))) {
     if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {

@@ -23,6 +23,7 @@
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/simulation_bag.h"
 #include "skeleton_fusion/ros/topic_names.h"
+#include "skeleton_fusion/ros/bag_file.h"
 
 namespace skeleton_fusion {
 
@@ -125,7 +126,8 @@ bool bagHasMasks(rosbag::View& view, const std::string& sensor) {
 
 BagFusionSummary fuseBag(const BagFusionOptions& options,
                          const std::function<void(long, long)>& progress) {
-  rosbag::Bag input(options.input, rosbag::bagmode::Read);
+  rosbag::Bag input;
+  openBagForReading(options.input, &input);
   rosbag::View all(input);
   BagFusionSummary summary;
   const std::vector<std::string> bag_sensors = sensorsOfBag(all);

@@ -11,6 +11,7 @@
 #include "skeleton_fusion/core/pinhole_camera.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/simulation_bag.h"
+#include "skeleton_fusion/ros/bag_file.h"
 
 namespace skeleton_fusion {
 
@@ -48,7 +49,8 @@ ImportBagSummary writeImportBag(const import::Recording& recording, import::Outp
   try {
     if (append) {
       {
-        rosbag::Bag existing(options.output, rosbag::bagmode::Read);
+        rosbag::Bag existing;
+        openBagForReading(options.output, &existing);
         rosbag::View view(existing);
         for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
           if (connection->topic == summary.topic) {
