@@ -187,7 +187,8 @@ TEST(BagEvaluation, EstimatesOutsideTheTruthsTimeHaveNothingToEvaluate) {
 
 // Accuracy regression: 8 s of walk_circle on the 3-Xtion rig (seed 1), the default method
 // against the oracle and the Kalman baseline. Measured when set (2026-12-13): full_mirror
-// 66.7/91.8/96.3/97.8 % within 50/100/150/200 mm, MPJPE 50.8 mm; bounds a little below. The
+// 66.7/91.8/96.3/97.8 % within 50/100/150/200 mm, MPJPE 50.8 mm; since the pipeline and its
+// departures (2026-12-24): 87.0/97.6/98.9/99.1 %, 28.6 mm; bounds a little below. The
 // run is deterministic (seeded simulator, bag time as the clock): a change here is the method's.
 TEST(BagEvaluation, AccuracyOfTheDefaultMethodDoesNotRegress) {
   sf::BagEvaluationOptions options;
@@ -200,14 +201,14 @@ TEST(BagEvaluation, AccuracyOfTheDefaultMethodDoesNotRegress) {
   std::printf("fusion within 50/100/150/200 mm: %.1f %.1f %.1f %.1f %%, MPJPE %.1f mm\n",
               100 * fused.within[0], 100 * fused.within[1], 100 * fused.within[2],
               100 * fused.within[3], 1e3 * fused.mpjpe);
-  const double minimum[4] = {0.63, 0.89, 0.94, 0.96};
+  const double minimum[4] = {0.83, 0.95, 0.97, 0.97};
   for (size_t t = 0; t < 4; ++t) {
     EXPECT_GE(fused.within[t], minimum[t]) << "threshold " << t;
     EXPECT_GT(fused.within[t], kalman0.within[t]) << "threshold " << t;
   }
   EXPECT_GT(fused.within[3], oracle.within[3]);
   EXPECT_LT(fused.mpjpe, oracle.mpjpe);
-  EXPECT_LT(fused.mpjpe, 0.055);
+  EXPECT_LT(fused.mpjpe, 0.033);
 }
 
 namespace {
