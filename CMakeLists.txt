@@ -27,7 +27,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 set(SKELETON_FUSION_LIBRARIES
-  skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_driver
+  skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_calib skeleton_fusion_driver
   skeleton_fusion_params_file skeleton_fusion_joint_map_file skeleton_fusion_import skeleton_fusion_ros_common skeleton_fusion_fusion_ros
   skeleton_fusion_sim_ros skeleton_fusion_eval_ros skeleton_fusion_driver_ros
   skeleton_fusion_bag_tools)
@@ -35,7 +35,7 @@ set(SKELETON_FUSION_NODELETS
   skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet)
 set(SKELETON_FUSION_EXECUTABLES
   fusion_node simulator_node xtion_driver_node rig_tf_node evaluation_node
-  simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas import_skeletons)
+  simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas import_skeletons calibrate_rig)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -127,6 +127,15 @@ add_library(skeleton_fusion_eval
   src/eval/evaluation_session.cpp)
 target_link_libraries(skeleton_fusion_eval skeleton_fusion_core)
 
+# --- Rig calibration core: ROS-free. Every sensor's pose from the skeletons (calibrate_rig). --
+add_library(skeleton_fusion_calib
+  src/calib/sensor_recording.cpp
+  src/calib/pairwise_fit.cpp
+  src/calib/joint_refinement.cpp
+  src/calib/world_frame.cpp
+  src/calib/rig_calibration.cpp)
+target_link_libraries(skeleton_fusion_calib skeleton_fusion_eval)
+
 # --- Driver core: ROS-free (NiTE2 loaded at run time with dlopen; depth-only segmentation). --
 add_library(skeleton_fusion_driver
   src/driver/depth_user_segmenter.cpp
@@ -183,8 +192,10 @@ add_library(skeleton_fusion_bag_tools
   src/ros/simulation_bag.cpp
   src/ros/bag_fusion.cpp
   src/ros/bag_evaluation.cpp
-  src/ros/import_bag.cpp)
+  src/ros/import_bag.cpp
+  src/ros/calibration_bag.cpp)
 target_link_libraries(skeleton_fusion_bag_tools skeleton_fusion_sim_ros skeleton_fusion_eval_ros
+  skeleton_fusion_calib
   skeleton_fusion_params_file skeleton_fusion_import ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
 
 # --- Nodelets (ten lines each, a library each) and node wrappers ------------------------------
@@ -215,6 +226,8 @@ add_executable(evaluate src/tools/evaluate.cpp)
 target_link_libraries(evaluate skeleton_fusion_bag_tools ${Boost_PROGRAM_OPTIONS_LIBRARY})
 add_executable(import_skeletons src/tools/import_skeletons.cpp)
 target_link_libraries(import_skeletons skeleton_fusion_bag_tools ${Boost_PROGRAM_OPTIONS_LIBRARY})
+add_executable(calibrate_rig src/tools/calibrate_rig.cpp)
+target_link_libraries(calibrate_rig skeleton_fusion_bag_tools ${Boost_PROGRAM_OPTIONS_LIBRARY})
 add_executable(fusion_demo src/tools/fusion_demo.cpp)
 target_link_libraries(fusion_demo skeleton_fusion_sim skeleton_fusion_eval
   skeleton_fusion_params_file skeleton_fusion_ros_common ${Boost_PROGRAM_OPTIONS_LIBRARY})
@@ -292,6 +305,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${eval_test} test/eval/${eval_test}.cpp)
     target_link_libraries(${eval_test} skeleton_fusion_eval skeleton_fusion_test_support gtest_main)
   endforeach()
+  # Rig calibration core on synthetic skeletons (known poses).
+  catkin_add_gtest(test_rig_calibration test/calib/test_rig_calibration.cpp)
+  target_link_libraries(test_rig_calibration skeleton_fusion_calib gtest_main)
   # Driver core unit tests: no master, no device. A test double of NiTE2's C API, built as
   # libNiTE2.so in a directory of its own, is loaded through the real run-time loading path.
   add_library(fake_nite2 SHARED EXCLUDE_FROM_ALL test/driver/fake_nite2.cpp)

@@ -123,6 +123,12 @@ bool bagHasMasks(rosbag::View& view, const std::string& sensor) {
 
 }  // namespace
 
+std::vector<std::string> bagSensors(const std::string& path) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::View view(bag);
+  return sensorsOfBag(view);
+}
+
 BagFusionSummary fuseBag(const BagFusionOptions& options,
                          const std::function<void(long, long)>& progress) {
   rosbag::Bag input(options.input, rosbag::bagmode::Read);

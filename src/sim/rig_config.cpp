@@ -40,6 +40,18 @@ class RigReader {
             number(node[2], where + "[2]")};
   }
 
+  // [x, y, z, w], normalised when within 1 % of unit length.
+  Eigen::Quaterniond quaternion(const YAML::Node& node, const std::string& where) const {
+    if (!node.IsSequence() || node.size() != 4) fail(where, "must be a list of 4 numbers [x, y, z, w]");
+    Eigen::Quaterniond q(number(node[3], where + "[3]"), number(node[0], where + "[0]"),
+                         number(node[1], where + "[1]"), number(node[2], where + "[2]"));
+    if (std::abs(q.norm() - 1.0) > 0.01) {
+      fail(where, "is not a unit quaternion (norm " + std::to_string(q.norm()) +
+                      "; [x, y, z, w] with x^2 + y^2 + z^2 + w^2 = 1)");
+    }
+    return q.normalized();
+  }
+
   SensorConfig sensor(const YAML::Node& node, int index) const {
     SensorConfig sensor;
     std::string where = "sensors[" + std::to_string(index) + "]";
@@ -50,9 +62,21 @@ class RigReader {
     }
     where = "sensor " + sensor.name;
     sensor.position = vector3(require(node, "position", where), where + ".position");
-    sensor.look_at = vector3(require(node, "look_at", where), where + ".look_at");
-    if ((sensor.look_at - sensor.position).norm() < 1e-6) {
-      fail(where + ".look_at", "is the sensor's own position");
+    if (node["look_at"] && node["orientation"]) {
+      fail(where, "gives both look_at and orientation: give exactly one of them");
+    }
+    if (!node["look_at"] && !node["orientation"]) {
+      fail(where, "missing key 'look_at' (a world point on the optical axis) or 'orientation' "
+                  "([x, y, z, w], the optical frame's quaternion in the world)");
+    }
+    if (node["look_at"]) {
+      sensor.look_at = vector3(node["look_at"], where + ".look_at");
+      if ((sensor.look_at - sensor.position).norm() < 1e-6) {
+        fail(where + ".look_at", "is the sensor's own position");
+      }
+    } else {
+      sensor.orientation = quaternion(node["orientation"], where + ".orientation");
+      sensor.look_at = sensor.position + *sensor.orientation * Eigen::Vector3d::UnitZ();
     }
     const YAML::Node intrinsics = require(node, "intrinsics", where);
     const std::string at = where + ".intrinsics";
@@ -111,7 +135,49 @@ class RigReader {
 }  // namespace
 
 core::PinholeCamera SensorConfig::camera() const {
-  return core::PinholeCamera::lookingAt(intrinsics, position, look_at);
+  if (!orientation) return core::PinholeCamera::lookingAt(intrinsics, position, look_at);
+  Eigen::Isometry3d optical_to_world = Eigen::Isometry3d::Identity();
+  optical_to_world.linear() = orientation->normalized().toRotationMatrix();
+  optical_to_world.translation() = position;
+  return core::PinholeCamera(intrinsics, optical_to_world.inverse());
+}
+
+Eigen::Isometry3d SensorConfig::opticalToWorld() const { return camera().worldToCamera().inverse(); }
+
+std::string rigConfigText(const RigConfig& rig, const std::string& header) {
+  std::ostringstream text;
+  text.precision(9);
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) text << "# " << line << "\n";
+  text << "# Keys per sensor:\n"
+          "#   name         topics <name>/skeletons, <name>/user_mask, <name>/camera_info; TF frame\n"
+          "#                <name>_depth_optical_frame\n"
+          "#   position     [x, y, z] m, the optical frame's origin in the world frame (z up, floor at 0)\n"
+          "#   orientation  [x, y, z, w] the optical frame's (x right, y down, z forward) quaternion\n"
+          "#                in the world; a rig file may give look_at: [x, y, z] instead\n"
+          "#   intrinsics   fx, fy, cx, cy (pixels) at width x height\n"
+          "#   resolution   [w, h] published resolution (here the intrinsics' own)\n"
+          "#   range        [min, max] m of valid depth\n"
+          "#   rate         Hz\n"
+          "#   masks        true: it publishes user_mask and camera_info; false: skeletons only\n";
+  text << "world_frame: " << rig.world_frame << "\n";
+  text << "sensors:\n";
+  for (const SensorConfig& sensor : rig.sensors) {
+    const Eigen::Isometry3d pose = sensor.opticalToWorld();
+    const Eigen::Quaterniond q(pose.linear());
+    const core::CameraIntrinsics& k = sensor.intrinsics;
+    text << "  - name: " << sensor.name << "\n";
+    text << "    position: [" << pose.translation().x() << ", " << pose.translation().y() << ", "
+         << pose.translation().z() << "]\n";
+    text << "    orientation: [" << q.x() << ", " << q.y() << ", " << q.z() << ", " << q.w() << "]\n";
+    text << "    intrinsics: {fx: " << k.fx << ", fy: " << k.fy << ", cx: " << k.cx << ", cy: " << k.cy
+         << ", width: " << k.width << ", height: " << k.height << "}\n";
+    text << "    resolution: [" << k.width << ", " << k.height << "]\n";
+    text << "    range: [" << sensor.min_range << ", " << sensor.max_range << "]\n";
+    text << "    rate: " << sensor.rate << "\n";
+    text << "    masks: " << (sensor.masks ? "true" : "false") << "\n";
+  }
+  return text.str();
 }
 
 RigConfig parseRigConfig(const std::string& yaml_text, const std::string& source) {

@@ -56,6 +56,10 @@ struct BagFusionSummary {
   double bag_seconds = 0.0;  // span of the input
 };
 
+// The sensors of a bag: every <name>/skeletons topic of SkeletonArrays but /mocap's and the
+// fusion's, sorted by name.
+std::vector<std::string> bagSensors(const std::string& path);
+
 // progress(done, total) is called now and then with message counts. Throws std::exception
 // subclasses naming the bag, topic or value at fault; std::invalid_argument, before writing
 // anything, for a sensor of options.sensors that the bag does not have (listing those it has).

@@ -2,6 +2,7 @@
 // Loaded from YAML (config/rig_*_xtion.yaml); every key is checked and a bad one is named.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,7 +14,10 @@ namespace skeleton_fusion::sim {
 struct SensorConfig {
   std::string name;                    // e.g. xtion1: topics <name>/..., frame <name>_depth_optical_frame
   Eigen::Vector3d position;            // m, in the world frame
-  Eigen::Vector3d look_at;             // m, a world point on the optical axis
+  Eigen::Vector3d look_at;             // m, a world point on the optical axis (unused with orientation)
+  // The optical frame's orientation in the world (a calibrated rig, calibrate_rig), instead of
+  // look_at: then camera() takes it as it is, any roll included.
+  std::optional<Eigen::Quaterniond> orientation;
   core::CameraIntrinsics intrinsics;   // at the published resolution
   double min_range = 0.8;              // m, depth the sensor measures
   double max_range = 3.5;              // m
@@ -21,8 +25,11 @@ struct SensorConfig {
   bool masks = true;                   // false: skeletons only (a Kinect under its own tracker)
   std::string frame_prefix;            // of its frame, for several rigs on one TF tree (e.g. rigA/)
 
-  // The sensor as a pinhole camera (world -> optical frame), image "up" towards world +z.
+  // The sensor as a pinhole camera (world -> optical frame): from orientation when given, else
+  // looking at look_at with image "up" towards world +z.
   core::PinholeCamera camera() const;
+  // The optical frame in the world (camera().worldToCamera() inverted).
+  Eigen::Isometry3d opticalToWorld() const;
   std::string opticalFrame() const { return frame_prefix + name + "_depth_optical_frame"; }
 };
 
@@ -41,12 +48,20 @@ class RigConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads a rig file. Each sensor needs name, position, look_at and intrinsics (fx, fy, cx, cy,
-// width, height, at the native resolution); `resolution: [w, h]` rescales them to the
+// Reads a rig file. Each sensor needs name, position, exactly one of look_at (a world point on
+// the optical axis) and orientation ([x, y, z, w], the optical frame's quaternion in the world,
+// normalised when within 1 % of unit length), and intrinsics (fx, fy, cx, cy, width, height, at
+// the native resolution); `resolution: [w, h]` rescales them to the
 // published resolution; range, rate and masks (true: it publishes user masks) are optional. Throws RigConfigError naming the file,
 // the sensor and the key for a missing key, a wrong type, or an impossible value.
 RigConfig loadRigConfig(const std::string& path);
 // The same from YAML text; `source` names it in errors.
 RigConfig parseRigConfig(const std::string& yaml_text, const std::string& source);
+
+// A rig file of `rig` that parseRigConfig reads back to the same sensors: every sensor with
+// position and orientation (its optical frame in the world, whether it was given by look_at or
+// orientation), intrinsics at its published resolution, range, rate and masks; every key
+// commented. `header` (lines, each written as a comment) says where the poses came from.
+std::string rigConfigText(const RigConfig& rig, const std::string& header);
 
 }  // namespace skeleton_fusion::sim
