@@ -352,6 +352,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_bag_fusion PRIVATE
     SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+  # calibrate_rig's core on simulated bags: poses against the true rigs, fuse_bag --rig.
+  catkin_add_gtest(test_calibrate_rig test/ros/test_calibrate_rig.cpp)
+  target_link_libraries(test_calibrate_rig skeleton_fusion_bag_tools gtest_main)
+  target_compile_definitions(test_calibrate_rig PRIVATE
+    SKELETON_FUSION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
   # Several people end to end on the built-in scenes (about 20 s).
   catkin_add_gtest(test_several_people test/ros/test_several_people.cpp)
   target_link_libraries(test_several_people skeleton_fusion_bag_tools gtest_main)

@@ -8,7 +8,7 @@ namespace skeleton_fusion::calib {
 core::Skeleton confidentJoints(const core::Skeleton& skeleton, double min_confidence) {
   core::Skeleton kept = skeleton;
   for (int joint = 0; joint < core::kJointCount; ++joint) {
-    if (!(kept.confidences[joint] >= min_confidence) || !kept.positions[joint].allFinite()) {
+    if (!(kept.confidences[joint] > min_confidence) || !kept.positions[joint].allFinite()) {
       kept.confidences[joint] = 0.0;
     }
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -67,13 +68,20 @@ WorldFrame worldFrameOf(const std::vector<core::Skeleton>& skeletons, const Eige
   }
   const Eigen::Vector3d head_up = up;
 
-  // The feet on the floor: each skeleton's lower foot (the swinging one is higher).
+  // The feet on the floor: each skeleton's lower foot when it is clearly the lower (the other
+  // swings), else the mean of both (taking the lower of two noisy feet at one height would put
+  // the floor too low by half their noise).
   std::vector<Eigen::Vector3d> floor;
   for (const core::Skeleton& skeleton : skeletons) {
     if (!skeleton.isValid(kLeftFoot) || !skeleton.isValid(kRightFoot)) continue;
     const Eigen::Vector3d& l = skeleton.positions[kLeftFoot];
     const Eigen::Vector3d& r = skeleton.positions[kRightFoot];
-    floor.push_back(l.dot(up) < r.dot(up) ? l : r);
+    const double difference = l.dot(up) - r.dot(up);
+    if (std::abs(difference) < params.feet_level) {
+      floor.push_back(0.5 * (l + r));
+    } else {
+      floor.push_back(difference < 0.0 ? l : r);
+    }
   }
   frame.up_disagreement = std::numeric_limits<double>::quiet_NaN();
   std::string up_text;
@@ -128,12 +136,12 @@ WorldFrame worldFrameOf(const std::vector<core::Skeleton>& skeletons, const Eige
   for (const core::Skeleton& skeleton : skeletons) {
     if (skeleton.isValid(core::kTorso)) torsos.push_back(horizontal(skeleton.positions[core::kTorso], up));
   }
-  if (torsos.empty()) torsos.push_back(Eigen::Vector3d::Zero());
+  if (torsos.empty()) throw std::invalid_argument("no torso seen: the area covered is unknown");
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& t : torsos) centre += t;
   centre /= static_cast<double>(torsos.size());
   Eigen::Vector3d x_axis, y_axis;
-  for (int round = 0; round < 2; ++round) {
+  for (int round = 0; round < 3; ++round) {
     x_axis = horizontalDirection(reference_position - centre, up);
     y_axis = up.cross(x_axis);
     std::vector<double> xs, ys;
@@ -143,13 +151,14 @@ WorldFrame worldFrameOf(const std::vector<core::Skeleton>& skeletons, const Eige
     }
     std::sort(xs.begin(), xs.end());
     std::sort(ys.begin(), ys.end());
-    centre += 0.5 * (eval::percentile(xs, 0.02) + eval::percentile(xs, 0.98)) * x_axis +
-              0.5 * (eval::percentile(ys, 0.02) + eval::percentile(ys, 0.98)) * y_axis;
+    centre += 0.5 * (eval::percentile(xs, params.box_percentile) + eval::percentile(xs, 1.0 - params.box_percentile)) * x_axis +
+              0.5 * (eval::percentile(ys, params.box_percentile) + eval::percentile(ys, 1.0 - params.box_percentile)) * y_axis;
   }
   x_axis = horizontalDirection(reference_position - centre, up);
   y_axis = up.cross(x_axis);
-  axes << "; origin: on the floor below the centre of the box the torsos covered (2nd to 98th "
-          "percentile); x: horizontal, from the origin towards the reference sensor; y = z x x";
+  axes << "; origin: on the floor below the centre of the box the torsos covered ("
+       << params.box_percentile * 100.0 << "th to " << (1.0 - params.box_percentile) * 100.0
+       << "th percentile along x and y); x: horizontal, from the origin towards the reference sensor; y = z x x";
   frame.axes = axes.str();
   const Eigen::Vector3d origin = horizontal(centre, up) + floor_level * up;
   Eigen::Matrix3d rotation;

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -22,6 +23,7 @@
 #include "skeleton_fusion/core/person_fusion.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/simulation_bag.h"
+#include "skeleton_fusion/ros/simulation_messages.h"
 #include "skeleton_fusion/ros/topic_names.h"
 
 namespace skeleton_fusion {
@@ -182,13 +184,40 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
     }
   }
 
+  // --rig: the sensors' poses from a rig file; the bag's transforms of those frames are dropped.
+  tf2_msgs::TFMessage rig_tf;
+  std::set<std::string> rig_frames;
+  if (!options.rig_file.empty()) {
+    const sim::RigConfig rig = sim::loadRigConfig(options.rig_file);
+    if (rig.world_frame != options.world_frame) {
+      throw std::invalid_argument(options.rig_file + ": its world frame " + rig.world_frame +
+                                  " is not the fusion's, " + options.world_frame + " (--world-frame)");
+    }
+    for (const std::string& name : summary.sensors) {
+      const bool there = std::any_of(rig.sensors.begin(), rig.sensors.end(),
+                                     [&name](const sim::SensorConfig& sensor) { return sensor.name == name; });
+      if (!there) throw std::invalid_argument(options.rig_file + " has no sensor " + name + " of " + options.input);
+    }
+    rig_tf.transforms = sensorTransforms(rig, all.getBeginTime());
+    for (const auto& transform : rig_tf.transforms) rig_frames.insert(transform.child_frame_id);
+  }
+  // The bag's transforms but those the rig file replaces.
+  const auto without_rig_frames = [&rig_frames](const tf2_msgs::TFMessage& tf) {
+    tf2_msgs::TFMessage kept;
+    for (const auto& transform : tf.transforms) {
+      if (!rig_frames.count(transform.child_frame_id)) kept.transforms.push_back(transform);
+    }
+    return kept;
+  };
+
   // Static transforms hold at any time: take them all first.
   tf2::BufferCore transforms(ros::Duration(24 * 3600.0));
   for (const rosbag::MessageInstance& message : rosbag::View(input, rosbag::TopicQuery("/tf_static"))) {
     if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
-      for (const auto& transform : tf->transforms) transforms.setTransform(transform, "bag", true);
+      for (const auto& transform : without_rig_frames(*tf).transforms) transforms.setTransform(transform, "bag", true);
     }
   }
+  for (const auto& transform : rig_tf.transforms) transforms.setTransform(transform, "rig", true);
 
   core::FrameGrouper<core::SensorFrame> grouper(sensor_count, options.grouping);
   struct Method {
@@ -222,10 +251,11 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
         const std::string& topic = message.getTopic();
         if (topic == "/tf_static" || topic == "/tf") {
           if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
+            if (!rig_frames.empty()) tf = boost::make_shared<tf2_msgs::TFMessage>(without_rig_frames(*tf));
             if (topic == "/tf") {
               for (const auto& transform : tf->transforms) transforms.setTransform(transform, "bag", false);
             }
-            queue.push(WorkItem::ofTf(topic, message.getTime(), tf));
+            if (!tf->transforms.empty()) queue.push(WorkItem::ofTf(topic, message.getTime(), tf));
           }
           continue;
         }
@@ -317,6 +347,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
   try {
     rosbag::Bag output(options.output, rosbag::bagmode::Write);
     output.setCompression(rosbag::compression::LZ4);
+    if (!rig_tf.transforms.empty()) output.write("/tf_static", all.getBeginTime(), rig_tf, latched_header);
     for (WorkItem item = queue.pop(); item.kind != WorkItem::kEnd; item = queue.pop()) {
       if (item.kind == WorkItem::kTf) {
         // /tf_static latched (see latchedTfStaticHeader), so that the output plays alike.

@@ -2,7 +2,7 @@
 //   rosrun skeleton_fusion fuse_bag --input IN.bag --output OUT.bag [--params FILE]
 //        [--methods full,viterbi_only,kalman0] [--sensors xtion1,xtion2] [--world-frame world]
 //        [--without-masks all|xtion1,...]
-//        [--sync-window S] [--max-wait S] [--max-joint-distance M]
+//        [--sync-window S] [--max-wait S] [--max-joint-distance M] [--rig RIG.yaml]
 // `--name VALUE` or `--name=VALUE`; --help lists every option with its default (--params: the
 // package's config/fusion.yaml, and its method) and bounds. A bad command line exits 2 with one
 // line on stderr; a failure of the fusion 1, e.g. a sensor the bag does not have (the message
@@ -62,6 +62,10 @@ int main(int argc, char** argv) {
                       tools::Bounds::aboveZero(1000.0, "m"),
                       "a sensor's joint farther than this from it is refused (no depth sensor "
                       "sees that far)");
+  command_line.text("rig", &options.rig_file, "RIG.yaml",
+                    "the sensors' poses from this rig file (e.g. calibrate_rig's) instead of the bag's "
+                    "TF; the output's /tf_static then holds them",
+                    "none: the bag's TF");
   if (const auto status = command_line.parse(argc, argv)) return *status;
 
   try {

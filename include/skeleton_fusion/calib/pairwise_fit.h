@@ -1,7 +1,7 @@
 // The pose of one sensor in another's optical frame, from the people both saw at once.
 //
 // 1. Anchors first: only the points whose label NiTE cannot swap (head, neck, torso, shoulder
-//    centre, hip centre; core::bodyAnchors), of joints of confidence >= min_confidence.
+//    centre, hip centre; core::bodyAnchors), of joints of confidence above min_confidence.
 //    RANSAC over frames: a hypothesis is Eigen::umeyama (no scale, det +1) on the anchors of
 //    sample_frames random frame pairs, each with a random pairing of one of A's users with
 //    one of B's (several people: a wrong pairing never agrees with the other frames); its
@@ -35,7 +35,7 @@
 namespace skeleton_fusion::calib {
 
 struct PairwiseParams {
-  double min_confidence = 0.5;    // joints below (NiTE's inferred ones) are left out
+  double min_confidence = 0.5;    // joints at or below (NiTE's inferred ones: 0.5) are left out
   double inlier_distance = 0.12;  // m, mean anchor distance of a user pair that agrees
   int ransac_iterations = 300;
   int sample_frames = 3;          // frame pairs per hypothesis

@@ -24,8 +24,8 @@ struct SensorRecording {
   std::vector<Capture> captures;  // ascending stamps
 };
 
-// The skeleton with every joint of confidence below `min_confidence` (NiTE's inferred joints
-// have 0.5 or less when the limit is above 0.5) marked invalid (confidence 0).
+// The skeleton with every joint of confidence at or below `min_confidence` marked invalid
+// (confidence 0): with 0.5, NiTE's inferred joints (0.5: hidden, guessed) are left out.
 core::Skeleton confidentJoints(const core::Skeleton& skeleton, double min_confidence);
 
 // Skeletons `a` and `b` of one instant: `a` as sensor A captured it, `b` sensor B's users at

@@ -3,12 +3,14 @@
 // the people covered, x towards the reference sensor, as the shipped rig files have it.
 //   up: the mean feet-to-head direction of the standing skeletons (those within
 //       standing_angle of the mean, three rounds); when the lowest feet over time (each
-//       skeleton's lower foot along it: the one on the floor) cover
+//       skeleton's lower foot along it, or the mean of both when they are within feet_level
+//       of each other) cover
 //       at least min_floor_spread in both horizontal directions, the normal of the plane
 //       fitted to them (outliers beyond 3 times the median distance left out) if it agrees
 //       with the feet-to-head direction within standing_angle.
 //   floor: the median height of those feet minus foot_height (NiTE's foot joint is the ankle).
-//   origin: the centre of the 2nd to 98th percentile box of the torsos on the floor plane.
+//   origin: the centre of the box (box_percentile to 1 - box_percentile of the torsos along x
+//       and y, three rounds with the axes of the last) the torsos covered on the floor plane.
 //   x: the horizontal direction from the origin to the reference sensor; y = z cross x.
 #pragma once
 
@@ -25,6 +27,8 @@ struct WorldFrameParams {
   double standing_angle = 20.0;    // degrees
   double min_floor_spread = 0.3;   // m, standard deviation of the floor feet along either axis
   long min_skeletons = 30;         // standing skeletons needed
+  double feet_level = 0.05;        // m: feet nearer in height both stand on the floor
+  double box_percentile = 0.02;    // of the torsos: the box of the area covered (outliers out)
 };
 
 struct WorldFrame {

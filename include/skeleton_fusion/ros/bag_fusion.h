@@ -29,6 +29,9 @@ struct BagFusionOptions {
   std::vector<std::string> extra_methods;   // e.g. kalman0, viterbi_only
   core::FrameGrouperParams grouping;
   double max_joint_distance = core::kDefaultMaxJointDistance;  // m; farther joints are refused
+  // Non-empty: the sensors' poses from this rig file (e.g. calibrate_rig's) instead of the
+  // bag's TF; the output's /tf_static then holds the rig file's poses in place of the bag's.
+  std::string rig_file;
 };
 
 struct BagFusionSummary {

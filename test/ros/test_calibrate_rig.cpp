@@ -1,0 +1,274 @@
+// calibrate_rig's core on simulated bags (default NiTE error model: jitter, swaps, losses,
+// clock offsets), from no initial guess: every sensor's pose against the rig file the bag was
+// simulated from, a second person for part of the time, a sensor that never overlaps the
+// reference, the fusion on the calibrated rig against the true one (fuse_bag --rig), and the
+// bad input. The figures are printed (README "Calibrating your rig").
+#include <gtest/gtest.h>
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <cstdio>
+#include <deque>
+#include <fstream>
+
+#include "skeleton_fusion/calib/rig_calibration.h"
+#include "skeleton_fusion/config/fusion_params_file.h"
+#include "skeleton_fusion/eval/rigid_alignment.h"
+#include "skeleton_fusion/ros/bag_fusion.h"
+#include "skeleton_fusion/ros/calibration_bag.h"
+#include "skeleton_fusion/ros/conversions.h"
+#include "skeleton_fusion/ros/simulation_bag.h"
+#include "skeleton_fusion/sim/rig_config.h"
+#include "truth_error.h"
+
+namespace sf = skeleton_fusion;
+namespace calib = skeleton_fusion::calib;
+
+namespace {
+
+const std::string kConfig = SKELETON_FUSION_SOURCE_DIR "/config/";
+
+std::string simulate(const std::string& name, const std::string& rig_file, const std::vector<std::string>& motions,
+                     const std::string& scene_file, double duration, unsigned seed = 1) {
+  const std::string path = testing::TempDir() + "calibrate_" + name + ".bag";
+  sf::SimulationBagOptions options;
+  options.simulation.rig_file = rig_file;
+  options.simulation.errors_file = kConfig + "nite_error_model.yaml";
+  options.simulation.motions = motions;
+  options.simulation.scene_file = scene_file;
+  options.simulation.duration = duration;
+  options.simulation.seed = seed;
+  options.output = path;
+  sf::writeSimulationBag(options);
+  return path;
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct Errors {
+  double worst_position = 0.0, worst_angle = 0.0;                    // in the world, as is
+  double worst_relative_position = 0.0, worst_relative_angle = 0.0;  // relative to the reference
+};
+
+// Calibrates the bag and compares each sensor with the rig file's (printed for the README).
+Errors calibrateAndCompare(const std::string& what, const std::string& bag_path, const std::string& rig_file,
+                           calib::CalibrationResult* out = nullptr) {
+  const sf::CalibrationBag bag = sf::readCalibrationBag(bag_path, {});
+  const calib::CalibrationResult result = calib::calibrateRig(bag.recordings);
+  const sf::sim::RigConfig truth = sf::sim::loadRigConfig(rig_file);
+  Errors errors;
+  const auto true_pose = [&truth](const std::string& name) {
+    for (const auto& sensor : truth.sensors) {
+      if (sensor.name == name) return sensor.opticalToWorld();
+    }
+    ADD_FAILURE() << "no sensor " << name;
+    return Eigen::Isometry3d::Identity();
+  };
+  const Eigen::Isometry3d reference = result.sensors.front().optical_to_world;
+  const Eigen::Isometry3d true_reference = true_pose(result.sensors.front().name);
+  for (const auto& sensor : result.sensors) {
+    const calib::PoseError world = calib::poseError(sensor.optical_to_world, true_pose(sensor.name));
+    const calib::PoseError relative =
+        calib::poseError(reference.inverse() * sensor.optical_to_world, true_reference.inverse() * true_pose(sensor.name));
+    std::printf("[calibration] %-24s %-8s world %5.2f cm %5.2f deg, relative %5.2f cm %5.2f deg, residual "
+                "median %5.1f mm p95 %5.1f mm, %5ld pairs, clock %+6.1f ms, from %s\n",
+                what.c_str(), sensor.name.c_str(), world.position * 100, world.angle, relative.position * 100,
+                relative.angle, sensor.residual_median * 1e3, sensor.residual_p95 * 1e3, sensor.pairs,
+                sensor.clock_offset * 1e3, sensor.reached_from.empty() ? "-" : sensor.reached_from.c_str());
+    errors.worst_position = std::max(errors.worst_position, world.position);
+    errors.worst_angle = std::max(errors.worst_angle, world.angle);
+    errors.worst_relative_position = std::max(errors.worst_relative_position, relative.position);
+    errors.worst_relative_angle = std::max(errors.worst_relative_angle, relative.angle);
+  }
+  for (const std::string& warning : result.warnings) std::printf("[calibration] %s warning: %s\n", what.c_str(), warning.c_str());
+  if (out) *out = result;
+  return errors;
+}
+
+std::string calibrationError(const std::string& bag_path, const std::vector<std::string>& sensors = {}) {
+  try {
+    calib::calibrateRig(sf::readCalibrationBag(bag_path, sensors).recordings);
+  } catch (const calib::CalibrationError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// MPJPE (m) of /fusion/skeletons against /mocap/skeletons: as is, and after the best rigid
+// alignment of the two worlds (a calibrated world is the truth's up to a small rigid motion).
+std::pair<double, double> fusedError(const std::string& fused_bag) {
+  rosbag::Bag bag(fused_bag, rosbag::bagmode::Read);
+  std::vector<sf::SkeletonArray::ConstPtr> fused;
+  std::deque<sf::SkeletonArray::ConstPtr> truth;
+  for (const rosbag::MessageInstance& message : rosbag::View(bag)) {
+    auto skeletons = message.instantiate<sf::SkeletonArray>();
+    if (!skeletons) continue;
+    if (message.getTopic() == "/fusion/skeletons") fused.push_back(skeletons);
+    if (message.getTopic() == "/mocap/skeletons") truth.push_back(skeletons);
+  }
+  const double as_is = sf::test::errorAgainstTruth(fused, truth).mean;
+  // One person: the truth at each fused stamp (nearest MoCap frame, 120 Hz) against the fusion.
+  std::vector<sf::eval::SkeletonPair> pairs;
+  size_t next = 0;
+  for (const auto& estimate : fused) {
+    if (estimate->skeletons.empty()) continue;
+    while (next + 1 < truth.size() && truth[next + 1]->header.stamp <= estimate->header.stamp) ++next;
+    if (truth[next]->skeletons.empty()) continue;
+    pairs.push_back({sf::fromMsg(truth[next]->skeletons.front()), sf::fromMsg(estimate->skeletons.front())});
+  }
+  const sf::eval::SkeletonAlignment alignment = sf::eval::alignSkeletons(pairs);
+  // The truth moved into the fused world, then the same error as above.
+  std::deque<sf::SkeletonArray::ConstPtr> moved;
+  for (const auto& frame : truth) {
+    auto copy = boost::make_shared<sf::SkeletonArray>(*frame);
+    for (auto& skeleton : copy->skeletons) {
+      skeleton = sf::toMsg(sf::core::transformed(sf::fromMsg(skeleton), alignment.fit.transform), skeleton.user_id);
+    }
+    moved.push_back(copy);
+  }
+  return {as_is, sf::test::errorAgainstTruth(fused, moved).mean};
+}
+
+}  // namespace
+
+TEST(CalibrateRig, Rig3And4FromAWalkWithinADegreeAndTwoCentimetres) {
+  for (const std::string rig : {"rig_3_xtion", "rig_4_xtion"}) {
+    const std::string rig_file = kConfig + rig + ".yaml";
+    const std::string bag = simulate(rig, rig_file, {"builtin:walk_circle"}, "", 15.0);
+    const Errors errors = calibrateAndCompare(rig + " walk_circle 15 s", bag, rig_file);
+    EXPECT_LT(errors.worst_relative_angle, 1.0) << rig;
+    EXPECT_LT(errors.worst_relative_position, 0.02) << rig;
+    // The world frame is found from the floor and the walk: the rig file's, within the same.
+    EXPECT_LT(errors.worst_angle, 1.0) << rig;
+    EXPECT_LT(errors.worst_position, 0.02) << rig;
+  }
+}
+
+TEST(CalibrateRig, ASecondPersonForPartOfTheTime) {
+  // The walker of the test above, and from 3 to 12 s an experimenter who walks in from +y,
+  // stands 0.45 m from the centre (the walker passes within the merge distance) and leaves.
+  const std::string scene = writeFile("calibrate_scene.yaml", R"(name: walker_and_experimenter
+people:
+  - motion: builtin:walk_circle
+    duration: 15.0
+  - motion: builtin:visit
+    start: 3.0
+    x: 0.0
+    y: 0.45
+    heading: -90
+)");
+  const std::string rig_file = kConfig + "rig_3_xtion.yaml";
+  const std::string bag = simulate("two_people", rig_file, {}, scene, 15.0);
+  const Errors errors = calibrateAndCompare("rig_3 + experimenter", bag, rig_file);
+  EXPECT_LT(errors.worst_relative_angle, 1.0);
+  EXPECT_LT(errors.worst_relative_position, 0.02);
+  EXPECT_LT(errors.worst_angle, 1.0);
+  EXPECT_LT(errors.worst_position, 0.02);
+}
+
+TEST(CalibrateRig, ASensorThatNeverOverlapsTheReferenceIsReachedThroughOthers) {
+  // Four sensors 1.6 m apart in a line along y = -2.5, looking at +y; a person walks 8 m along
+  // x past them and back: line1 and line3 (and line4) never see them at once.
+  std::string text = "world_frame: world\nsensors:\n";
+  for (int k = 0; k < 4; ++k) {
+    const double x = -2.4 + 1.6 * k;
+    text += "  - name: line" + std::to_string(k + 1) + "\n    position: [" + std::to_string(x) +
+            ", -2.5, 1.3]\n    look_at: [" + std::to_string(x) +
+            ", 0.0, 0.9]\n    intrinsics: {fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5, width: 640, height: "
+            "480}\n    resolution: [320, 240]\n";
+  }
+  const std::string rig_file = writeFile("calibrate_line_rig.yaml", text);
+  const std::string scene = writeFile("calibrate_line_scene.yaml", R"(name: there_and_back
+people:
+  - motion: builtin:walk_line
+    duration: 9.0
+  - motion: builtin:walk_line
+    duration: 9.0
+    start: 9.5
+    heading: 180
+)");
+  const std::string bag = simulate("line", rig_file, {}, scene, 18.5);
+  calib::CalibrationResult result;
+  const Errors errors = calibrateAndCompare("4 in a line, there and back", bag, rig_file, &result);
+  for (const auto& pair : result.pairs) {
+    std::printf("[calibration] line pair %s-%s: %s, %ld views\n", pair.a.c_str(), pair.b.c_str(),
+                pair.ok ? "used" : pair.problem.c_str(), pair.frames);
+    if (pair.a == "line1" && (pair.b == "line3" || pair.b == "line4")) {
+      EXPECT_FALSE(pair.ok) << pair.b;
+    }
+  }
+  EXPECT_NE(result.sensors[2].reached_from, "line1");
+  EXPECT_LT(errors.worst_relative_angle, 1.0);
+  EXPECT_LT(errors.worst_relative_position, 0.02);
+}
+
+TEST(CalibrateRig, TheFusionOnTheCalibratedRigIsAsAccurateAsOnTheTrueOne) {
+  const std::string rig_file = kConfig + "rig_3_xtion.yaml";
+  const std::string bag = simulate("fusion", rig_file, {"builtin:walk_circle"}, "", 15.0, 2);
+  calib::CalibrationResult result;
+  calibrateAndCompare("rig_3 for the fusion", bag, rig_file, &result);
+  sf::sim::RigConfig calibrated = sf::sim::loadRigConfig(rig_file);
+  for (auto& sensor : calibrated.sensors) {
+    for (const auto& found : result.sensors) {
+      if (found.name != sensor.name) continue;
+      sensor.position = found.optical_to_world.translation();
+      sensor.orientation = Eigen::Quaterniond(found.optical_to_world.linear());
+    }
+  }
+  const std::string calibrated_file = writeFile("calibrated_rig_3.yaml", sf::sim::rigConfigText(calibrated, "test"));
+  sf::BagFusionOptions options;
+  options.input = bag;
+  options.params = sf::loadFusionParamsFile(kConfig + "fusion.yaml");
+  options.output = testing::TempDir() + "calibrate_fused_true.bag";
+  sf::fuseBag(options);
+  options.rig_file = calibrated_file;
+  options.output = testing::TempDir() + "calibrate_fused_calibrated.bag";
+  const sf::BagFusionSummary summary = sf::fuseBag(options);
+  EXPECT_EQ(summary.no_transform, 0);
+  const auto [true_as_is, true_aligned] = fusedError(testing::TempDir() + "calibrate_fused_true.bag");
+  const auto [calibrated_as_is, calibrated_aligned] = fusedError(options.output);
+  std::printf("[calibration] fused MPJPE: true rig %.1f mm (aligned %.1f), calibrated rig %.1f mm (aligned %.1f)\n",
+              true_as_is * 1e3, true_aligned * 1e3, calibrated_as_is * 1e3, calibrated_aligned * 1e3);
+  EXPECT_LT(calibrated_aligned, 1.05 * true_aligned);
+  EXPECT_LT(calibrated_as_is, 1.05 * true_as_is + 0.01);
+
+  // The output's /tf_static holds the rig file's poses, not the bag's.
+  rosbag::Bag fused(options.output, rosbag::bagmode::Read);
+  int sensor_transforms = 0;
+  for (const rosbag::MessageInstance& message : rosbag::View(fused, rosbag::TopicQuery("/tf_static"))) {
+    for (const auto& transform : message.instantiate<tf2_msgs::TFMessage>()->transforms) {
+      if (transform.child_frame_id != "xtion2_depth_optical_frame") continue;
+      ++sensor_transforms;
+      const Eigen::Isometry3d pose = sf::fromMsg(transform.transform);
+      EXPECT_LT((pose.translation() - result.sensors[1].optical_to_world.translation()).norm(), 1e-6);
+    }
+  }
+  EXPECT_EQ(sensor_transforms, 1);
+}
+
+TEST(CalibrateRig, BadInputIsNamed) {
+  const std::string rig_file = kConfig + "rig_3_xtion.yaml";
+  const std::string walk = simulate("bad_walk", rig_file, {"builtin:walk_circle"}, "", 6.0);
+  // One sensor.
+  const std::string one = calibrationError(walk, {"xtion2"});
+  EXPECT_NE(one.find("at least two sensors"), std::string::npos) << one;
+  EXPECT_NE(one.find("xtion2"), std::string::npos) << one;
+  // A sensor that looks away from the area saw nobody.
+  std::ifstream rig_text(rig_file);
+  std::string text((std::istreambuf_iterator<char>(rig_text)), std::istreambuf_iterator<char>());
+  text += "  - name: xtion9\n    position: [5.0, 5.0, 1.3]\n    look_at: [9.0, 9.0, 0.9]\n"
+          "    intrinsics: {fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5, width: 640, height: 480}\n"
+          "    resolution: [320, 240]\n";
+  const std::string blind_rig = writeFile("calibrate_blind_rig.yaml", text);
+  const std::string blind = calibrationError(simulate("bad_blind", blind_rig, {"builtin:walk_circle"}, "", 4.0));
+  EXPECT_NE(blind.find("sensor xtion9 saw nobody"), std::string::npos) << blind;
+  // A person who squats on the spot: the rotation about the vertical is not observable.
+  const std::string still = calibrationError(simulate("bad_still", rig_file, {"builtin:squats"}, "", 6.0));
+  EXPECT_NE(still.find("cannot be placed"), std::string::npos) << still;
+  EXPECT_NE(still.find("hardly moved"), std::string::npos) << still;
+}
