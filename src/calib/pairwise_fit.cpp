@@ -342,11 +342,14 @@ std::vector<TimedCorrespondence> timedCorrespondences(const SensorRecording& a, 
 // interpolation, whose averaging of two noisy captures would pull the offset to half a frame):
 // A point = T (B point + B velocity (A stamp + offset - B stamp)), T and offset linearised
 // about the current ones, Huber weights beyond max(3 x median, 2 cm), at most 10 rounds.
-void refineOffsetAndPose(const SensorRecording& a, const SensorRecording& b, const PairwiseParams& params,
-                         Eigen::Isometry3d* b_to_a, double* offset) {
+// Returns the final robust cost (mean of the Huber-limited squared residuals; +infinity when
+// too few points).
+double refineOffsetAndPose(const SensorRecording& a, const SensorRecording& b, const PairwiseParams& params,
+                           Eigen::Isometry3d* b_to_a, double* offset) {
+  double cost = std::numeric_limits<double>::infinity();
   for (int round = 0; round < 10; ++round) {
     const std::vector<TimedCorrespondence> points = timedCorrespondences(a, b, *offset, *b_to_a, params);
-    if (points.size() < 30) return;
+    if (points.size() < 30) return std::numeric_limits<double>::infinity();
     const Eigen::Matrix3d rotation = b_to_a->linear();
     std::vector<double> norms(points.size());
     std::vector<Eigen::Vector3d> errors(points.size()), moved(points.size());
@@ -358,6 +361,9 @@ void refineOffsetAndPose(const SensorRecording& a, const SensorRecording& b, con
       norms[k] = errors[k].norm();
     }
     const double limit = std::max(3.0 * eval::median(norms), 0.02);
+    cost = 0.0;
+    for (const double norm : norms) cost += std::min(norm, limit) * std::min(norm, limit);
+    cost /= static_cast<double>(norms.size());
     Eigen::Matrix<double, 7, 7> normal = Eigen::Matrix<double, 7, 7>::Zero();
     Eigen::Matrix<double, 7, 1> gradient = Eigen::Matrix<double, 7, 1>::Zero();
     for (size_t k = 0; k < points.size(); ++k) {
@@ -372,16 +378,17 @@ void refineOffsetAndPose(const SensorRecording& a, const SensorRecording& b, con
       gradient += weight * jacobian.transpose() * errors[k];
     }
     const Eigen::Matrix<double, 7, 1> step = normal.ldlt().solve(gradient);
-    if (!step.allFinite()) return;
+    if (!step.allFinite()) return cost;
     const Eigen::Vector3d omega = step.head<3>();
     Eigen::Isometry3d update = Eigen::Isometry3d::Identity();
     if (omega.norm() > 0.0) update.linear() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
     update.translation() = step.segment<3>(3);
     *b_to_a = update * *b_to_a;
     *offset += step(6);
-    if (std::abs(*offset) > params.max_clock_offset + 0.05) return;
-    if (std::abs(step(6)) < 1e-5 && omega.norm() < 1e-6) return;
+    if (std::abs(*offset) > params.max_clock_offset + 0.05) return std::numeric_limits<double>::infinity();
+    if (std::abs(step(6)) < 1e-5 && omega.norm() < 1e-6) break;
   }
+  return cost;
 }
 
 }  // namespace
@@ -442,8 +449,22 @@ PairwiseFit fitSensorPair(const SensorRecording& a, const SensorRecording& b, co
   try {
     b_to_a = refinedAnchorFit(frames, b_to_a, params, &count, &result.spread);
     if (params.max_clock_offset > 0.0) {
-      result.clock_offset = coarseOffset(a, b, b_to_a, params);
-      refineOffsetAndPose(a, b, params, &b_to_a, &result.clock_offset);
+      // From no offset and from the grid's best: the one that ends with the lower cost.
+      double best_cost = std::numeric_limits<double>::infinity();
+      Eigen::Isometry3d best_pose = b_to_a;
+      double best_offset = 0.0;
+      for (const double start : {0.0, coarseOffset(a, b, b_to_a, params)}) {
+        Eigen::Isometry3d pose = b_to_a;
+        double offset = start;
+        const double cost = refineOffsetAndPose(a, b, params, &pose, &offset);
+        if (cost < best_cost && std::abs(offset) <= params.max_clock_offset) {
+          best_cost = cost;
+          best_pose = pose;
+          best_offset = offset;
+        }
+      }
+      b_to_a = best_pose;
+      result.clock_offset = best_offset;
       frames = anchorsOfPairs(pairCaptures(a, b, result.clock_offset, params.pairing), params.min_confidence);
       b_to_a = refinedAnchorFit(frames, b_to_a, params, &count, &result.spread);
     }

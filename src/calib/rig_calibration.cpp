@@ -153,8 +153,8 @@ CalibrationResult calibrateRig(const std::vector<SensorRecording>& recordings, c
       }
       if (best >= 0) error << "; " << names[k] << ": " << fits[best].problem;
     }
-    error << ". Walk closer to " << (unplaced.size() > 1 ? "them" : "it")
-          << " and stay longer where it overlaps a placed sensor";
+    error << ". Walk closer to " << (unplaced.size() > 1 ? "them" : "it") << " and stay longer where "
+          << (unplaced.size() > 1 ? "they overlap" : "it overlaps") << " a placed sensor";
     throw CalibrationError(error.str());
   }
 
