@@ -5,6 +5,8 @@
 #               <name>_depth_optical_frame
 #   position    [x, y, z] m in the world frame (z up, floor at 0)
 #   look_at     [x, y, z] m, a world point on the optical axis (image up is world +z)
+#   orientation [x, y, z, w] instead of look_at: the optical frame's quaternion in the world
+#               (any roll; calibrate_rig writes it). Exactly one of look_at and orientation.
 #   intrinsics  fx, fy, cx, cy (pixels) at the native width x height (Xtion depth: 640x480,
 #               58 x 45 degrees, fx = fy = 570.3)
 #   resolution  [w, h] published resolution; intrinsics are scaled to it (320x240 default,
