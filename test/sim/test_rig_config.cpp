@@ -89,3 +89,36 @@ TEST(RigConfig, ASensorMayPublishSkeletonsOnly) {
   EXPECT_NE(error.find("masks"), std::string::npos) << error;
   EXPECT_NE(error.find("true or false"), std::string::npos) << error;
 }
+
+TEST(RigConfig, AnOrientationGivesTheSameCameraAsItsLookAtAndTheWriterRoundTrips) {
+  const RigConfig looking = parseRigConfig(kGoodSensor, "test.yaml");
+  const Eigen::Quaterniond q(looking.sensors[0].opticalToWorld().linear());
+  std::string text = kGoodSensor;
+  const size_t look_at = text.find("look_at: [0.0, 0.0, 0.9]");
+  text.replace(look_at, 24, "orientation: [" + std::to_string(q.x()) + ", " + std::to_string(q.y()) + ", " +
+                                std::to_string(q.z()) + ", " + std::to_string(q.w()) + "]");
+  const RigConfig oriented = parseRigConfig(text, "oriented.yaml");
+  ASSERT_TRUE(oriented.sensors[0].orientation.has_value());
+  const Eigen::Vector3d point(0.3, -0.2, 1.1);
+  EXPECT_LT((oriented.sensors[0].camera().toCamera(point) - looking.sensors[0].camera().toCamera(point)).norm(), 1e-5);
+  // Written and read back: the same camera, the header as comments.
+  const std::string written = rigConfigText(looking, "calibrated from x.bag\nsecond line");
+  EXPECT_EQ(written.rfind("# calibrated from x.bag\n# second line\n", 0), 0u) << written;
+  const RigConfig again = parseRigConfig(written, "written.yaml");
+  ASSERT_EQ(again.sensors.size(), 1u);
+  EXPECT_LT((again.sensors[0].camera().toCamera(point) - looking.sensors[0].camera().toCamera(point)).norm(), 1e-7);
+  EXPECT_DOUBLE_EQ(again.sensors[0].intrinsics.fx, looking.sensors[0].intrinsics.fx);
+  EXPECT_EQ(again.sensors[0].intrinsics.width, 160);
+  EXPECT_DOUBLE_EQ(again.sensors[0].max_range, looking.sensors[0].max_range);
+  // Both, neither, and a quaternion that is not a rotation: refused, naming the sensor.
+  const std::string both = errorOf(std::string(kGoodSensor).replace(look_at, 0, "orientation: [0, 0, 0, 1]\n    "));
+  EXPECT_NE(both.find("sensor xtion1: gives both look_at and orientation"), std::string::npos) << both;
+  const std::string bad = errorOf(std::string(kGoodSensor).replace(look_at, 24, "orientation: [1, 1, 0, 0]"));
+  EXPECT_NE(bad.find("xtion1.orientation"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("not a unit quaternion"), std::string::npos) << bad;
+  std::string neither = kGoodSensor;
+  neither.erase(neither.find("    look_at"), neither.find('\n', neither.find("    look_at")) + 1 - neither.find("    look_at"));
+  const std::string missing = errorOf(neither);
+  EXPECT_NE(missing.find("'look_at'"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("'orientation'"), std::string::npos) << missing;
+}
