@@ -232,7 +232,7 @@ TEST(WorldFrame, PutsTheFloorAtZeroTheOriginAtTheCentreAndXTowardsTheReference) 
   EXPECT_NE(world.axes.find("floor plane"), std::string::npos) << world.axes;
 }
 
-TEST(RigCalibration, ThreeSensorsFromNoisySkeletonsWithinAMillimetreScale) {
+TEST(RigCalibration, ThreeSensorsFromNoisySkeletonsWithinACentimetre) {
   const auto poses = threeSensors();
   std::vector<calib::SensorRecording> recordings;
   for (int k = 0; k < 3; ++k) {
