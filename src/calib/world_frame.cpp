@@ -33,12 +33,23 @@ WorldFrame worldFrameOf(const std::vector<core::Skeleton>& skeletons, const Eige
   using core::kHead;
   using core::kLeftFoot;
   using core::kRightFoot;
-  std::vector<Eigen::Vector3d> directions;
+  std::vector<Eigen::Vector3d> heads_up;
+  std::vector<double> heights;
   for (const core::Skeleton& skeleton : skeletons) {
     if (!skeleton.isValid(kHead) || !skeleton.isValid(kLeftFoot) || !skeleton.isValid(kRightFoot)) continue;
-    const Eigen::Vector3d d =
-        skeleton.positions[kHead] - 0.5 * (skeleton.positions[kLeftFoot] + skeleton.positions[kRightFoot]);
-    if (d.norm() > 0.5) directions.push_back(d.normalized());
+    heads_up.push_back(skeleton.positions[kHead] -
+                       0.5 * (skeleton.positions[kLeftFoot] + skeleton.positions[kRightFoot]));
+    heights.push_back(heads_up.back().norm());
+  }
+  // Standing: at nearly full height (a squat or a bend is shorter, and leans).
+  std::vector<double> sorted_heights = heights;
+  std::sort(sorted_heights.begin(), sorted_heights.end());
+  const double full_height = sorted_heights.empty() ? 0.0 : eval::percentile(sorted_heights, 0.95);
+  std::vector<Eigen::Vector3d> directions;
+  for (size_t k = 0; k < heads_up.size(); ++k) {
+    if (heights[k] > 0.5 && heights[k] >= params.standing_height * full_height) {
+      directions.push_back(heads_up[k].normalized());
+    }
   }
   if (directions.empty()) {
     throw std::invalid_argument("no skeleton with a confident head and both feet: the floor and the "
@@ -124,6 +135,10 @@ WorldFrame worldFrameOf(const std::vector<core::Skeleton>& skeletons, const Eige
   } else {
     axes << "z: the mean feet-to-head direction of " << frame.standing_skeletons
          << " standing skeletons (the feet did not cover enough floor for a plane fit)";
+    frame.warnings.push_back(
+        "the feet did not cover enough floor (at least " + std::to_string(std::lround(params.min_floor_spread * 100)) +
+        " cm of spread both ways) for a floor plane: the vertical comes from the standing skeletons alone and may be "
+        "off by degrees; walk over the whole area, not along one line");
   }
   std::vector<double> floor_heights;
   for (const auto& p : floor) floor_heights.push_back(p.dot(up));

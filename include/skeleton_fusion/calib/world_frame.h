@@ -1,8 +1,9 @@
 // The world frame of a calibrated rig, from the people the sensors saw (all in one common
 // frame): z up with the floor at z = 0, the origin on the floor below the centre of the area
 // the people covered, x towards the reference sensor, as the shipped rig files have it.
-//   up: the mean feet-to-head direction of the standing skeletons (those within
-//       standing_angle of the mean, three rounds); when the lowest feet over time (each
+//   up: the mean feet-to-head direction of the standing skeletons (at least standing_height
+//       times the 95th percentile of the feet-to-head distances, and within standing_angle of
+//       the mean, three rounds); when the lowest feet over time (each
 //       skeleton's lower foot along it, or the mean of both when they are within feet_level
 //       of each other) cover
 //       at least min_floor_spread in both horizontal directions, the normal of the plane
@@ -25,6 +26,7 @@ namespace skeleton_fusion::calib {
 struct WorldFrameParams {
   double foot_height = 0.07;       // m, NiTE's foot joint above the floor when standing
   double standing_angle = 20.0;    // degrees
+  double standing_height = 0.9;    // of the 95th percentile feet-to-head distance: standing
   double min_floor_spread = 0.3;   // m, standard deviation of the floor feet along either axis
   long min_skeletons = 30;         // standing skeletons needed
   double feet_level = 0.05;        // m: feet nearer in height both stand on the floor
