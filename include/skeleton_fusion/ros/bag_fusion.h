@@ -29,6 +29,9 @@ struct BagFusionOptions {
   std::vector<std::string> extra_methods;   // e.g. kalman0, viterbi_only
   core::FrameGrouperParams grouping;
   double max_joint_distance = core::kDefaultMaxJointDistance;  // m; farther joints are refused
+  // Non-empty: the sensors' poses from this rig file (e.g. calibrate_rig's) instead of the
+  // bag's TF; the output's /tf_static then holds the rig file's poses in place of the bag's.
+  std::string rig_file;
 };
 
 struct BagFusionSummary {
@@ -55,6 +58,10 @@ struct BagFusionSummary {
                              // are written as empty arrays)
   double bag_seconds = 0.0;  // span of the input
 };
+
+// The sensors of a bag: every <name>/skeletons topic of SkeletonArrays but /mocap's and the
+// fusion's, sorted by name.
+std::vector<std::string> bagSensors(const std::string& path);
 
 // progress(done, total) is called now and then with message counts. Throws std::exception
 // subclasses naming the bag, topic or value at fault; std::invalid_argument, before writing
