@@ -127,7 +127,8 @@ bool bagHasMasks(rosbag::View& view, const std::string& sensor) {
 }  // namespace
 
 std::vector<std::string> bagSensors(const std::string& path) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::Bag bag;
+  openBagForReading(path, &bag);
   rosbag::View view(bag);
   return sensorsOfBag(view);
 }

@@ -14,6 +14,7 @@
 #include "skeleton_fusion/ros/bag_fusion.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/topic_names.h"
+#include "skeleton_fusion/ros/bag_file.h"
 
 namespace skeleton_fusion {
 
@@ -36,7 +37,8 @@ CalibrationBag readCalibrationBag(const std::string& path, const std::vector<std
     index[name] = result.recordings.size();
     result.recordings.push_back({name, {}});
   }
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::Bag bag;
+  openBagForReading(path, &bag);
   rosbag::View all(bag);
   result.seconds = (all.getEndTime() - all.getBeginTime()).toSec();
   tf2::BufferCore transforms(ros::Duration(24 * 3600.0));
