@@ -30,13 +30,14 @@ set(SKELETON_FUSION_LIBRARIES
   skeleton_fusion_core skeleton_fusion_sim skeleton_fusion_eval skeleton_fusion_calib skeleton_fusion_driver
   skeleton_fusion_params_file skeleton_fusion_joint_map_file skeleton_fusion_import skeleton_fusion_ros_common skeleton_fusion_fusion_ros
   skeleton_fusion_sim_ros skeleton_fusion_eval_ros skeleton_fusion_driver_ros
-  skeleton_fusion_bag_tools skeleton_fusion_adapters skeleton_fusion_adapters_ros)
+  skeleton_fusion_bag_tools skeleton_fusion_calibration_ros skeleton_fusion_adapters skeleton_fusion_adapters_ros)
 set(SKELETON_FUSION_NODELETS
   skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet skeleton_fusion_driver_nodelet
   skeleton_fusion_azure_kinect_adapter_nodelet skeleton_fusion_openni_tracker_adapter_nodelet)
 set(SKELETON_FUSION_EXECUTABLES
   fusion_node simulator_node xtion_driver_node rig_tf_node evaluation_node
-  simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas import_skeletons calibrate_rig)
+  simulate_rig fuse_bag evaluate fusion_demo fit_joint_sigmas import_skeletons calibrate_rig
+  calibration_node)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -134,8 +135,9 @@ add_library(skeleton_fusion_calib
   src/calib/pairwise_fit.cpp
   src/calib/joint_refinement.cpp
   src/calib/world_frame.cpp
-  src/calib/rig_calibration.cpp)
-target_link_libraries(skeleton_fusion_calib skeleton_fusion_eval)
+  src/calib/rig_calibration.cpp
+  src/calib/calibrated_rig.cpp)
+target_link_libraries(skeleton_fusion_calib skeleton_fusion_eval skeleton_fusion_sim)
 
 # --- Driver core: ROS-free (NiTE2 loaded at run time with dlopen; depth-only segmentation). --
 add_library(skeleton_fusion_driver
@@ -234,6 +236,11 @@ add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node skeleton_fusion_fusion_ros)
 add_executable(simulator_node src/nodes/simulator_node.cpp)
 target_link_libraries(simulator_node skeleton_fusion_sim_ros)
+# The live rig calibration (calibration_node, calibrate.launch).
+add_library(skeleton_fusion_calibration_ros src/ros/calibration_ros.cpp)
+target_link_libraries(skeleton_fusion_calibration_ros skeleton_fusion_bag_tools)
+add_executable(calibration_node src/nodes/calibration_node.cpp)
+target_link_libraries(calibration_node skeleton_fusion_calibration_ros)
 add_executable(rig_tf_node src/nodes/rig_tf_node.cpp)
 target_link_libraries(rig_tf_node skeleton_fusion_sim_ros)
 add_executable(xtion_driver_node src/nodes/xtion_driver_node.cpp)
@@ -472,6 +479,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_fusion_under_load ${catkin_LIBRARIES} gtest)
   target_include_directories(test_fusion_under_load SYSTEM PRIVATE ${bond_INCLUDE_DIRS})
   add_dependencies(test_fusion_under_load ${PROJECT_NAME}_generate_messages_cpp)
+  # The live calibration on the simulated rig (about 20 s).
+  add_rostest_gtest(test_calibrate_live test/ros/calibrate_live.test test/ros/test_calibrate_live.cpp)
+  target_link_libraries(test_calibrate_live skeleton_fusion_calib ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_calibrate_live calibration_node)
   add_rostest_gtest(test_two_rigs test/ros/two_rigs.test test/ros/test_two_rigs.cpp)
   target_link_libraries(test_two_rigs skeleton_fusion_ros_common ${catkin_LIBRARIES} gtest)
   add_rostest_gtest(test_bad_configuration test/ros/bad_configuration.test

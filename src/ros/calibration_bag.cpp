@@ -18,6 +18,15 @@
 
 namespace skeleton_fusion {
 
+calib::Capture calibrationCapture(const SkeletonArray& skeletons) {
+  calib::Capture capture;
+  capture.stamp = skeletons.header.stamp.toSec();
+  for (const Skeleton& skeleton : skeletons.skeletons) {
+    capture.users.push_back({static_cast<int>(skeleton.user_id), fromMsg(skeleton)});
+  }
+  return capture;
+}
+
 CalibrationBag readCalibrationBag(const std::string& path, const std::vector<std::string>& sensors,
                                   const std::string& world_frame) {
   const std::vector<std::string> bag_sensors = bagSensors(path);
@@ -56,11 +65,7 @@ CalibrationBag readCalibrationBag(const std::string& path, const std::vector<std
       if (found == index.end()) continue;
       auto skeletons = message.instantiate<SkeletonArray>();
       if (!skeletons) continue;
-      calib::Capture capture;
-      capture.stamp = skeletons->header.stamp.toSec();
-      for (const Skeleton& skeleton : skeletons->skeletons) {
-        capture.users.push_back({static_cast<int>(skeleton.user_id), fromMsg(skeleton)});
-      }
+      calib::Capture capture = calibrationCapture(*skeletons);
       result.frames[stem] = skeletons->header.frame_id;
       result.recordings[found->second].captures.push_back(std::move(capture));
       continue;

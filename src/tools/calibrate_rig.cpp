@@ -18,6 +18,7 @@
 #include <string>
 
 #include "command_line.h"
+#include "skeleton_fusion/calib/calibrated_rig.h"
 #include "skeleton_fusion/calib/rig_calibration.h"
 #include "skeleton_fusion/ros/calibration_bag.h"
 #include "skeleton_fusion/sim/rig_config.h"
@@ -105,38 +106,11 @@ int main(int argc, char** argv) {
     const calib::CalibrationResult result = calib::calibrateRig(bag.recordings, params);
 
     // The rig file: poses calibrated, the rest from --rig, the bag or an Xtion.
-    sim::RigConfig rig;
-    rig.world_frame = world_frame;
     std::string kept_from;
-    for (const calib::SensorCalibration& calibrated : result.sensors) {
-      sim::SensorConfig sensor;
-      sensor.intrinsics = skeleton_fusion::core::CameraIntrinsics{570.3, 570.3, 319.5, 239.5, 640, 480}.scaledTo(320, 240);
-      std::string source = "an Xtion's defaults";
-      const auto info = bag.intrinsics.find(calibrated.name);
-      if (info != bag.intrinsics.end()) {
-        sensor.intrinsics = info->second;
-        source = "the bag's camera_info";
-      }
-      for (const sim::SensorConfig& given : initial.sensors) {
-        if (given.name != calibrated.name) continue;
-        sensor = given;
-        source = initial_rig;
-      }
-      sensor.name = calibrated.name;
-      sensor.frame_prefix.clear();
-      sensor.position = calibrated.optical_to_world.translation();
-      sensor.orientation = Eigen::Quaterniond(calibrated.optical_to_world.linear());
-      sensor.look_at = sensor.position + calibrated.optical_to_world.linear().col(2);
-      rig.sensors.push_back(sensor);
-      kept_from += "\n  " + calibrated.name + ": intrinsics, resolution, range, rate and masks from " + source;
-    }
-    for (const sim::SensorConfig& given : initial.sensors) {
-      bool calibrated = false;
-      for (const auto& sensor : result.sensors) calibrated = calibrated || sensor.name == given.name;
-      if (!calibrated) {
-        std::cerr << "calibrate_rig: sensor " << given.name << " of " << initial_rig
-                  << " is not in the calibration (not in the bag or not in --sensors): left out of " << output << "\n";
-      }
+    const sim::RigConfig rig = calib::calibratedRig(result, initial, initial_rig, bag.intrinsics, world_frame, &kept_from);
+    for (const std::string& name : calib::uncalibratedSensors(result, initial)) {
+      std::cerr << "calibrate_rig: sensor " << name << " of " << initial_rig
+                << " is not in the calibration (not in the bag or not in --sensors): left out of " << output << "\n";
     }
     std::ostringstream header;
     header << "Calibrated by calibrate_rig on " << utcNow() << " from " << input << " ("

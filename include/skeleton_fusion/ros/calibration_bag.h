@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "skeleton_fusion/SkeletonArray.h"
 #include "skeleton_fusion/calib/sensor_recording.h"
 #include "skeleton_fusion/core/pinhole_camera.h"
 
@@ -21,6 +22,10 @@ struct CalibrationBag {
   std::map<std::string, Eigen::Isometry3d> tf_poses;
   double seconds = 0.0;  // the bag's span
 };
+
+// One <sensor>/skeletons message as a capture of the calibration: its stamp, each skeleton
+// with its user id, in the message's (optical) frame.
+calib::Capture calibrationCapture(const SkeletonArray& skeletons);
 
 // `sensors` empty: every sensor of the bag (bagSensors). Throws std::invalid_argument naming
 // the bag for a bag without sensors or a sensor it does not have (listing those it has).
