@@ -125,6 +125,7 @@ add_library(skeleton_fusion_eval
   src/eval/tracking_metrics.cpp
   src/eval/best_sensor.cpp
   src/eval/latency_search.cpp
+  src/eval/json_text.cpp
   src/eval/evaluation_report.cpp
   src/eval/evaluation_session.cpp)
 target_link_libraries(skeleton_fusion_eval skeleton_fusion_core)

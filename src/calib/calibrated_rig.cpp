@@ -1,5 +1,7 @@
 #include "skeleton_fusion/calib/calibrated_rig.h"
 
+#include <ctime>
+
 namespace skeleton_fusion::calib {
 
 sim::RigConfig calibratedRig(const CalibrationResult& result, const sim::RigConfig& initial,
@@ -33,6 +35,15 @@ sim::RigConfig calibratedRig(const CalibrationResult& result, const sim::RigConf
     }
   }
   return rig;
+}
+
+std::string calibrationComment(const std::string& tool, const std::string& source,
+                               const CalibrationResult& result, const std::string& kept_from) {
+  const std::time_t now = std::time(nullptr);
+  char when[32];
+  std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+  return "Calibrated by " + tool + " on " + when + " from " + source + " (reference " +
+         result.reference + ")." + kept_from + "\nWorld axes: " + result.axes + ".";
 }
 
 std::vector<std::string> uncalibratedSensors(const CalibrationResult& result, const sim::RigConfig& initial) {

@@ -1,5 +1,7 @@
 #include "skeleton_fusion/eval/evaluation_report.h"
 
+#include "skeleton_fusion/eval/json_text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -22,45 +24,11 @@ std::ostringstream classicStream() {
   return stream;
 }
 
-// Shortest faithful-enough form for scripts (10 significant digits); `missing` for NaN/inf.
-std::string number(double value, const std::string& missing) {
-  if (!std::isfinite(value)) return missing;
-  std::ostringstream stream = classicStream();
-  stream << std::setprecision(10) << value;
-  return stream.str();
-}
-
 // "50", "100", ... from kErrorThresholds.
 std::string thresholdMillimetres(size_t level) {
   return std::to_string(std::lround(kErrorThresholds[level] * kMillimetresPerMetre));
 }
 
-std::string jsonString(const std::string& text) {
-  std::string quoted = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"': quoted += "\\\""; break;
-      case '\\': quoted += "\\\\"; break;
-      case '\b': quoted += "\\b"; break;
-      case '\f': quoted += "\\f"; break;
-      case '\n': quoted += "\\n"; break;
-      case '\r': quoted += "\\r"; break;
-      case '\t': quoted += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          static const char kHex[] = "0123456789abcdef";
-          quoted += "\\u00";
-          quoted += kHex[(c >> 4) & 0xf];
-          quoted += kHex[c & 0xf];
-        } else {
-          quoted += c;  // UTF-8 bytes pass through
-        }
-    }
-  }
-  return quoted + "\"";
-}
-
-std::string jsonNumber(double value) { return number(value, "null"); }
 
 // The keys shared by a row and its joints, without braces.
 std::string jsonFigures(const AccuracyFigures& figures) {
@@ -221,7 +189,7 @@ std::string csvField(const std::string& text) {
 
 std::string csvLine(const std::string& name, const std::string& joint,
                     const AccuracyFigures& figures) {
-  const auto field = [](double value) { return number(value, ""); };
+  const auto field = [](double value) { return decimalText(value, ""); };
   std::string line = csvField(name) + "," + joint;
   for (double fraction : figures.within) line += "," + field(fraction);
   line += "," + field(figures.mpjpe * kMillimetresPerMetre);
@@ -561,7 +529,7 @@ std::string reportCsv(const std::vector<ReportRow>& rows) {
   }
   csv += "\n";
   const auto count = [](long value) { return "," + std::to_string(value); };
-  const auto field = [](double value) { return "," + number(value, ""); };
+  const auto field = [](double value) { return "," + decimalText(value, ""); };
   const std::string no_tracking(15, ',');
   for (const ReportRow& row : rows) {
     std::string tracking = no_tracking;

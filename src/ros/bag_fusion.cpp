@@ -101,18 +101,6 @@ class WorkQueue {
   std::deque<WorkItem> items_;
 };
 
-std::vector<std::string> sensorsOfBag(rosbag::View& view) {
-  std::vector<std::string> sensors;
-  for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
-    if (connection->datatype != "skeleton_fusion/SkeletonArray") continue;
-    const std::string name = skeletonsTopicStem(connection->topic);
-    if (name.empty() || name == "mocap" || name.rfind("fusion", 0) == 0) continue;
-    if (std::find(sensors.begin(), sensors.end(), name) == sensors.end()) sensors.push_back(name);
-  }
-  std::sort(sensors.begin(), sensors.end());
-  return sensors;
-}
-
 // Whether the bag has a user_mask topic for the sensor: if not, it is fused from its skeletons
 // alone, as the nodelet does with a sensor that never sent a mask.
 bool bagHasMasks(rosbag::View& view, const std::string& sensor) {
@@ -126,11 +114,37 @@ bool bagHasMasks(rosbag::View& view, const std::string& sensor) {
 
 }  // namespace
 
-std::vector<std::string> bagSensors(const std::string& path) {
-  rosbag::Bag bag;
-  openBagForReading(path, &bag);
-  rosbag::View view(bag);
-  return sensorsOfBag(view);
+std::vector<std::string> bagSensors(rosbag::View& view) {
+  std::vector<std::string> sensors;
+  for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
+    if (connection->datatype != "skeleton_fusion/SkeletonArray") continue;
+    const std::string name = skeletonsTopicStem(connection->topic);
+    if (name.empty() || name == "mocap" || name.rfind("fusion", 0) == 0) continue;
+    if (std::find(sensors.begin(), sensors.end(), name) == sensors.end()) sensors.push_back(name);
+  }
+  std::sort(sensors.begin(), sensors.end());
+  return sensors;
+}
+
+std::vector<std::string> chosenBagSensors(const std::string& path,
+                                          const std::vector<std::string>& bag_sensors,
+                                          const std::vector<std::string>& requested) {
+  if (bag_sensors.empty()) throw std::invalid_argument(path + ": no <sensor>/skeletons topic");
+  // A sensor that is not in the bag would give nothing, silently.
+  for (size_t k = 0; k < requested.size(); ++k) {
+    const std::string& name = requested[k];
+    const auto earlier = requested.begin() + static_cast<long>(k);
+    if (std::find(requested.begin(), earlier, name) != earlier) {
+      throw std::invalid_argument("sensor " + name + " is named twice");
+    }
+    if (std::find(bag_sensors.begin(), bag_sensors.end(), name) == bag_sensors.end()) {
+      std::string known;
+      for (const std::string& sensor : bag_sensors) known += (known.empty() ? "" : ", ") + sensor;
+      throw std::invalid_argument(path + " has no sensor " + name + " (no " + name +
+                                  "/skeletons topic); its sensors: " + known);
+    }
+  }
+  return requested.empty() ? bag_sensors : requested;
 }
 
 BagFusionSummary fuseBag(const BagFusionOptions& options,
@@ -139,25 +153,7 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
   openBagForReading(options.input, &input);
   rosbag::View all(input);
   BagFusionSummary summary;
-  const std::vector<std::string> bag_sensors = sensorsOfBag(all);
-  if (bag_sensors.empty()) {
-    throw std::invalid_argument(options.input + ": no <sensor>/skeletons topic");
-  }
-  // A sensor that is not in the bag would fuse nothing, silently.
-  for (size_t k = 0; k < options.sensors.size(); ++k) {
-    const std::string& name = options.sensors[k];
-    const auto earlier = options.sensors.begin() + static_cast<long>(k);
-    if (std::find(options.sensors.begin(), earlier, name) != earlier) {
-      throw std::invalid_argument("sensor " + name + " is named twice");
-    }
-    if (std::find(bag_sensors.begin(), bag_sensors.end(), name) == bag_sensors.end()) {
-      std::string known;
-      for (const std::string& sensor : bag_sensors) known += (known.empty() ? "" : ", ") + sensor;
-      throw std::invalid_argument(options.input + " has no sensor " + name + " (no " + name +
-                                  "/skeletons topic); its sensors: " + known);
-    }
-  }
-  summary.sensors = options.sensors.empty() ? bag_sensors : options.sensors;
+  summary.sensors = chosenBagSensors(options.input, bagSensors(all), options.sensors);
   summary.bag_seconds = (all.getEndTime() - all.getBeginTime()).toSec();
   const int sensor_count = static_cast<int>(summary.sensors.size());
   const std::vector<std::string>& masks_ignored = options.sensors_without_masks;

@@ -29,26 +29,16 @@ calib::Capture calibrationCapture(const SkeletonArray& skeletons) {
 
 CalibrationBag readCalibrationBag(const std::string& path, const std::vector<std::string>& sensors,
                                   const std::string& world_frame) {
-  const std::vector<std::string> bag_sensors = bagSensors(path);
-  if (bag_sensors.empty()) throw std::invalid_argument(path + ": no <sensor>/skeletons topic");
-  std::string known;
-  for (const std::string& sensor : bag_sensors) known += (known.empty() ? "" : ", ") + sensor;
-  for (const std::string& name : sensors) {
-    if (std::find(bag_sensors.begin(), bag_sensors.end(), name) == bag_sensors.end()) {
-      throw std::invalid_argument(path + " has no sensor " + name + " (no " + name +
-                                  "/skeletons topic); its sensors: " + known);
-    }
-  }
-  const std::vector<std::string> names = sensors.empty() ? bag_sensors : sensors;
+  rosbag::Bag bag;
+  openBagForReading(path, &bag);
+  rosbag::View all(bag);
+  const std::vector<std::string> names = chosenBagSensors(path, bagSensors(all), sensors);
   CalibrationBag result;
   std::map<std::string, size_t> index;
   for (const std::string& name : names) {
     index[name] = result.recordings.size();
     result.recordings.push_back({name, {}});
   }
-  rosbag::Bag bag;
-  openBagForReading(path, &bag);
-  rosbag::View all(bag);
   result.seconds = (all.getEndTime() - all.getBeginTime()).toSec();
   tf2::BufferCore transforms(ros::Duration(24 * 3600.0));
   for (const rosbag::MessageInstance& message : all) {

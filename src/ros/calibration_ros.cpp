@@ -3,7 +3,6 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
-#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -43,27 +42,13 @@ visualization_msgs::Marker frustumMarker(const sim::SensorConfig& sensor, const 
     const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
     corners.push_back(to_world * (kFrustumDepth * ray));
   }
-  auto point = [](const Eigen::Vector3d& p) {
-    geometry_msgs::Point msg;
-    msg.x = p.x();
-    msg.y = p.y();
-    msg.z = p.z();
-    return msg;
-  };
   for (size_t c = 0; c < corners.size(); ++c) {
-    marker.points.push_back(point(to_world.translation()));
-    marker.points.push_back(point(corners[c]));
-    marker.points.push_back(point(corners[c]));
-    marker.points.push_back(point(corners[(c + 1) % corners.size()]));
+    marker.points.push_back(pointMsg(to_world.translation()));
+    marker.points.push_back(pointMsg(corners[c]));
+    marker.points.push_back(pointMsg(corners[c]));
+    marker.points.push_back(pointMsg(corners[(c + 1) % corners.size()]));
   }
   return marker;
-}
-
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
-  return text;
 }
 
 }  // namespace
@@ -174,12 +159,9 @@ void CalibrationRos::calibrate(std::vector<calib::SensorRecording> recordings,
     std::string kept_from;
     const sim::RigConfig rig = calib::calibratedRig(result, initial_rig_, initial_rig_path_, intrinsics,
                                                     world_frame_, &kept_from);
-    std::ostringstream header;
-    header << "Calibrated by calibration_node on " << utcNow() << " from " << std::lround(duration_)
-           << " s of live skeletons (reference " << result.reference << ")." << kept_from
-           << "\nWorld axes: " << result.axes << ".";
+    const std::string source = std::to_string(std::lround(duration_)) + " s of live skeletons";
     std::ofstream file(output_);
-    file << sim::rigConfigText(rig, header.str());
+    file << sim::rigConfigText(rig, calib::calibrationComment("calibration_node", source, result, kept_from));
     file.close();
     if (!file) throw std::runtime_error(output_ + ": cannot be written");
     for (const calib::SensorCalibration& sensor : result.sensors) {

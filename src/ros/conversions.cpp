@@ -131,6 +131,14 @@ geometry_msgs::Transform toMsg(const Eigen::Vector3d& translation, const Eigen::
   return msg;
 }
 
+geometry_msgs::Point pointMsg(const Eigen::Vector3d& point) {
+  geometry_msgs::Point msg;
+  msg.x = point.x();
+  msg.y = point.y();
+  msg.z = point.z();
+  return msg;
+}
+
 geometry_msgs::Transform toMsg(const Eigen::Isometry3d& child_to_parent) {
   return toMsg(child_to_parent.translation(), Eigen::Quaterniond(child_to_parent.rotation()));
 }
@@ -176,19 +184,20 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
   CaptureProblems found;
   core::SensorFrame frame;
   frame.present = true;
-  std::string mismatch = "no mask";
+  bool mask_usable = false;  // a mask of camera_info's aspect ratio
   if (camera_info) {
     const core::CameraIntrinsics native = intrinsicsFromCameraInfo(*camera_info);
     if (user_mask) {
-      mismatch = maskCameraMismatch(static_cast<int>(user_mask->width),
-                                    static_cast<int>(user_mask->height), native.width,
-                                    native.height);
-      if (!mismatch.empty()) {
+      const std::string mismatch = maskCameraMismatch(static_cast<int>(user_mask->width),
+                                                      static_cast<int>(user_mask->height),
+                                                      native.width, native.height);
+      mask_usable = mismatch.empty();
+      if (!mask_usable) {
         found.refused_mask = "user mask of frame '" + user_mask->header.frame_id + "' is " + mismatch;
       }
     }
     frame.camera = core::PinholeCamera(
-        mismatch.empty() ? native.scaledTo(user_mask->width, user_mask->height) : native,
+        mask_usable ? native.scaledTo(user_mask->width, user_mask->height) : native,
         sensor_to_world.inverse());
   } else {
     // A sensor without masks: its pose only (intrinsics of zeros: no image to score).
@@ -215,7 +224,7 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
     }
     frame.users.push_back(std::move(user));
   }
-  if (mismatch.empty()) {
+  if (mask_usable) {
     // A label without a skeleton is a user NiTE segments but does not track (yet), kept for
     // its mask.
     for (auto& [label, mask] : masksFromLabelImage(*user_mask)) {

@@ -1,18 +1,12 @@
 #include "skeleton_fusion/ros/skeleton_markers.h"
 
+#include "skeleton_fusion/ros/conversions.h"
+
 #include <algorithm>
 
 namespace skeleton_fusion {
 
 namespace {
-geometry_msgs::Point point(const Eigen::Vector3d& position) {
-  geometry_msgs::Point result;
-  result.x = position.x();
-  result.y = position.y();
-  result.z = position.z();
-  return result;
-}
-
 std_msgs::ColorRGBA byConfidence(const std_msgs::ColorRGBA& full, double confidence) {
   const float w = static_cast<float>(std::min(1.0, std::max(0.0, confidence)));
   return colour(w * full.r + (1.0f - w), w * full.g, w * full.b, full.a);
@@ -46,13 +40,13 @@ void appendSkeletonMarkers(const core::Skeleton& skeleton, const std_msgs::Heade
   bones.scale.x = 0.02;
   for (int joint = 0; joint < core::kJointCount; ++joint) {
     if (!skeleton.isValid(joint)) continue;
-    joints.points.push_back(point(skeleton.positions[joint]));
+    joints.points.push_back(pointMsg(skeleton.positions[joint]));
     joints.colors.push_back(byConfidence(colour, skeleton.confidences[joint]));
   }
   for (const auto& bone : core::skeletonBones()) {
     if (!skeleton.isValid(bone[0]) || !skeleton.isValid(bone[1])) continue;
     for (int end : bone) {
-      bones.points.push_back(point(skeleton.positions[end]));
+      bones.points.push_back(pointMsg(skeleton.positions[end]));
       bones.colors.push_back(byConfidence(colour, skeleton.confidences[end]));
     }
   }
@@ -69,7 +63,7 @@ visualization_msgs::Marker textMarker(const std_msgs::Header& header, const std:
   marker.id = id;
   marker.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
   marker.action = visualization_msgs::Marker::ADD;
-  marker.pose.position = point(position);
+  marker.pose.position = pointMsg(position);
   marker.pose.orientation.w = 1.0;
   marker.scale.z = 0.12;  // the letters' height, m
   marker.color = colour;

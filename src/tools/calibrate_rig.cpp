@@ -10,7 +10,6 @@
 // the sensor and what to do, writing nothing.
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -20,41 +19,17 @@
 #include "command_line.h"
 #include "skeleton_fusion/calib/calibrated_rig.h"
 #include "skeleton_fusion/calib/rig_calibration.h"
+#include "skeleton_fusion/eval/json_text.h"
 #include "skeleton_fusion/ros/calibration_bag.h"
 #include "skeleton_fusion/sim/rig_config.h"
 
 namespace calib = skeleton_fusion::calib;
 namespace sim = skeleton_fusion::sim;
 namespace tools = skeleton_fusion::tools;
+using skeleton_fusion::eval::jsonNumber;
+using skeleton_fusion::eval::jsonString;
 
 namespace {
-
-std::string jsonString(const std::string& text) {
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    if (c == '\n') {
-      quoted += "\\n";
-      continue;
-    }
-    quoted += c;
-  }
-  return quoted + "\"";
-}
-
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.9g", value);
-  return text;
-}
-
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
-  return text;
-}
 
 // The poses' errors against the bag's TF: in the world as it is, and relative to the reference
 // (free of how either world frame was chosen).
@@ -112,13 +87,10 @@ int main(int argc, char** argv) {
       std::cerr << "calibrate_rig: sensor " << name << " of " << initial_rig
                 << " is not in the calibration (not in the bag or not in --sensors): left out of " << output << "\n";
     }
-    std::ostringstream header;
-    header << "Calibrated by calibrate_rig on " << utcNow() << " from " << input << " ("
-           << std::lround(bag.seconds) << " s; reference " << result.reference << ")." << kept_from
-           << "\nWorld axes: " << result.axes << ".";
+    const std::string source = input + ", " + std::to_string(std::lround(bag.seconds)) + " s";
     std::ofstream rig_file(output);
     if (!rig_file) throw std::runtime_error(output + ": cannot be written");
-    rig_file << sim::rigConfigText(rig, header.str());
+    rig_file << sim::rigConfigText(rig, calib::calibrationComment("calibrate_rig", source, result, kept_from));
     rig_file.close();
 
     // The check against the bag's TF, when it has every sensor's pose.

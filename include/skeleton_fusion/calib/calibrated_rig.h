@@ -19,6 +19,11 @@ sim::RigConfig calibratedRig(const CalibrationResult& result, const sim::RigConf
                              const std::map<std::string, core::CameraIntrinsics>& intrinsics,
                              const std::string& world_frame, std::string* kept_from);
 
+// The rig file's header comment: "Calibrated by <tool> on <UTC time> from <source> (reference
+// R).", then kept_from's lines (calibratedRig) and how the world axes were chosen.
+std::string calibrationComment(const std::string& tool, const std::string& source,
+                               const CalibrationResult& result, const std::string& kept_from);
+
 // The names of `initial`'s sensors that the calibration does not have.
 std::vector<std::string> uncalibratedSensors(const CalibrationResult& result, const sim::RigConfig& initial);
 

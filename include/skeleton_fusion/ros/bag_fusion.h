@@ -6,6 +6,8 @@
 // so that evaluating the output alone gives every row.
 #pragma once
 
+#include <rosbag/view.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -61,7 +63,14 @@ struct BagFusionSummary {
 
 // The sensors of a bag: every <name>/skeletons topic of SkeletonArrays but /mocap's and the
 // fusion's, sorted by name.
-std::vector<std::string> bagSensors(const std::string& path);
+std::vector<std::string> bagSensors(rosbag::View& view);
+
+// The sensors to take from the bag at `path` whose sensors are `bag_sensors`: `requested`, or
+// all of them when it is empty. Throws std::invalid_argument naming the bag: without sensors,
+// a sensor named twice, or one the bag does not have (listing those it has).
+std::vector<std::string> chosenBagSensors(const std::string& path,
+                                          const std::vector<std::string>& bag_sensors,
+                                          const std::vector<std::string>& requested);
 
 // progress(done, total) is called now and then with message counts. Throws std::exception
 // subclasses naming the bag, topic or value at fault; std::invalid_argument, before writing

@@ -1,6 +1,7 @@
 // The one place where messages become core types and back (as tf2's convert/fromMsg/toMsg).
 #pragma once
 
+#include <geometry_msgs/Point.h>
 #include <geometry_msgs/Transform.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -45,6 +46,7 @@ Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& msg);
 // The other way: a child frame's pose in its parent (what a TransformStamped carries).
 geometry_msgs::Transform toMsg(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation);
 geometry_msgs::Transform toMsg(const Eigen::Isometry3d& child_to_parent);
+geometry_msgs::Point pointMsg(const Eigen::Vector3d& point);
 
 // What sensorInputFromMessages refused of a capture, without refusing the capture.
 struct CaptureProblems {
