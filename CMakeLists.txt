@@ -137,7 +137,8 @@ add_library(skeleton_fusion_calib
   src/calib/joint_refinement.cpp
   src/calib/world_frame.cpp
   src/calib/rig_calibration.cpp
-  src/calib/calibrated_rig.cpp)
+  src/calib/calibrated_rig.cpp
+  src/calib/calibration_progress.cpp)
 target_link_libraries(skeleton_fusion_calib skeleton_fusion_eval skeleton_fusion_sim)
 
 # --- Driver core: ROS-free (NiTE2 loaded at run time with dlopen; depth-only segmentation). --

@@ -25,6 +25,8 @@ std::string PairwiseParams::validationError() const {
   } else if (!(max_clock_offset >= 0.0) || !(clock_step > 0.0)) {
     error << "max_clock_offset " << max_clock_offset << " s must not be negative and clock_step "
           << clock_step << " s must be above 0";
+  } else if (velocity_half_window < 1 || velocity_half_window > 15) {
+    error << "velocity_half_window " << velocity_half_window << " captures must be in 1..15";
   } else if (min_frames < 3) {
     error << "min_frames " << min_frames << " must be at least 3";
   } else if (!(pairing.sync_window > 0.0) || !(pairing.max_gap > 0.0)) {
@@ -279,28 +281,56 @@ struct TimedCorrespondence {
   double b_stamp, a_stamp;
 };
 
-// B's joints at its capture `k` with their velocities (central differences over the captures
-// around it, the same user in the same labelling); a joint without one is left invalid.
-bool velocitySkeleton(const SensorRecording& b, size_t k, const UserSkeleton& user, double min_confidence,
-                      double max_gap, core::Skeleton* velocity) {
-  if (k == 0 || k + 1 >= b.captures.size()) return false;
-  const Capture& before = b.captures[k - 1];
-  const Capture& after = b.captures[k + 1];
-  if (after.stamp - before.stamp > 2.0 * max_gap) return false;
-  const UserSkeleton *early = nullptr, *late = nullptr;
-  for (const auto& u : before.users) early = u.user_id == user.user_id ? &u : early;
-  for (const auto& u : after.users) late = u.user_id == user.user_id ? &u : late;
-  if (!early || !late) return false;
-  const core::Skeleton e = confidentJoints(early->skeleton, min_confidence);
-  const core::Skeleton l = confidentJoints(late->skeleton, min_confidence);
-  if (!core::labelledLike(e, user.skeleton) || !core::labelledLike(l, user.skeleton)) return false;
+// B's joints at its capture `k` with their velocities: per joint, the least-squares slope over
+// the captures within velocity_half_window of k (the same user in the same labelling, no gap
+// above max_gap), at least one on each side. Two neighbours alone (a central difference) give
+// a velocity so noisy that the offset's fit is pulled towards the instants where B's capture
+// and A's coincide (where the velocity's noise does not count): by a quarter of their phase
+// difference, up to 4 ms, on the simulated walk. Seven captures cut that noise's variance
+// about tenfold, and smooth a limb's 1 Hz swing by 6 % only, the same either way in time.
+bool velocitySkeleton(const SensorRecording& b, size_t k, const UserSkeleton& user, const PairwiseParams& params,
+                      core::Skeleton* velocity) {
+  const size_t half = static_cast<size_t>(params.velocity_half_window);
+  std::vector<std::pair<double, core::Skeleton>> around;  // stamp relative to k's, joints
+  around.emplace_back(0.0, confidentJoints(user.skeleton, params.min_confidence));
+  const auto reach = [&](int direction) {
+    for (size_t step = 1; step <= half; ++step) {
+      if (direction < 0 && step > k) return;
+      const size_t j = direction < 0 ? k - step : k + step;
+      const size_t previous = direction < 0 ? j + 1 : j - 1;
+      if (j >= b.captures.size() || std::abs(b.captures[j].stamp - b.captures[previous].stamp) > params.pairing.max_gap) return;
+      const UserSkeleton* same = nullptr;
+      for (const auto& u : b.captures[j].users) same = u.user_id == user.user_id ? &u : same;
+      if (!same) return;
+      const core::Skeleton joints = confidentJoints(same->skeleton, params.min_confidence);
+      if (!core::labelledLike(joints, user.skeleton)) return;
+      around.emplace_back(b.captures[j].stamp - b.captures[k].stamp, joints);
+    }
+  };
+  reach(-1);
+  reach(+1);
   *velocity = core::Skeleton();
+  bool any = false;
   for (int joint = 0; joint < core::kJointCount; ++joint) {
-    if (!e.isValid(joint) || !l.isValid(joint)) continue;
-    velocity->positions[joint] = (l.positions[joint] - e.positions[joint]) / (after.stamp - before.stamp);
+    double before = 0, after = 0, n = 0, t_sum = 0, tt_sum = 0;
+    Eigen::Vector3d p_sum = Eigen::Vector3d::Zero(), tp_sum = Eigen::Vector3d::Zero();
+    for (const auto& [t, skeleton] : around) {
+      if (!skeleton.isValid(joint)) continue;
+      before += t < 0.0 ? 1 : 0;
+      after += t > 0.0 ? 1 : 0;
+      n += 1;
+      t_sum += t;
+      tt_sum += t * t;
+      p_sum += skeleton.positions[joint];
+      tp_sum += t * skeleton.positions[joint];
+    }
+    const double spread = tt_sum - t_sum * t_sum / n;
+    if (before == 0 || after == 0 || !(spread > 0.0)) continue;
+    velocity->positions[joint] = (tp_sum - t_sum * p_sum / n) / spread;
     velocity->confidences[joint] = 1.0;
+    any = true;
   }
-  return true;
+  return any;
 }
 
 std::vector<TimedCorrespondence> timedCorrespondences(const SensorRecording& a, const SensorRecording& b,
@@ -321,7 +351,7 @@ std::vector<TimedCorrespondence> timedCorrespondences(const SensorRecording& a, 
       if (match[i] < 0) continue;
       const UserSkeleton& user = it->users[match[i]];
       core::Skeleton velocity;
-      if (!velocitySkeleton(b, k, user, params.min_confidence, params.pairing.max_gap, &velocity)) continue;
+      if (!velocitySkeleton(b, k, user, params, &velocity)) continue;
       const core::Skeleton skeleton_a = confidentJoints(capture.users[i].skeleton, params.min_confidence);
       core::Skeleton skeleton_b = confidentJoints(user.skeleton, params.min_confidence);
       if (!core::labelledLike(core::transformed(skeleton_b, b_to_a), skeleton_a)) {

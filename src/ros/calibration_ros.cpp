@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "skeleton_fusion/calib/calibrated_rig.h"
+#include "skeleton_fusion/calib/calibration_progress.h"
 #include "skeleton_fusion/ros/calibration_bag.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/param_reading.h"
@@ -22,17 +23,18 @@ constexpr double kFrustumDepth = 1.5;
 
 // A sensor's field of view as lines from its centre to the corners of its image at
 // kFrustumDepth, and the rectangle joining them.
-visualization_msgs::Marker frustumMarker(const sim::SensorConfig& sensor, const std::string& frame, int id) {
+visualization_msgs::Marker frustumMarker(const sim::SensorConfig& sensor, const std::string& frame, int id,
+                                         const std::string& ns, const std_msgs::ColorRGBA& colour) {
   visualization_msgs::Marker marker;
   marker.header.frame_id = frame;
   marker.header.stamp = ros::Time(0);
-  marker.ns = "frustums";
+  marker.ns = ns;
   marker.id = id;
   marker.type = visualization_msgs::Marker::LINE_LIST;
   marker.action = visualization_msgs::Marker::ADD;
   marker.pose.orientation.w = 1.0;
   marker.scale.x = 0.01;
-  marker.color = colour(0.2f, 0.8f, 1.0f);
+  marker.color = colour;
   const core::PinholeCamera camera = sensor.camera();
   const core::CameraIntrinsics& k = sensor.intrinsics;
   const Eigen::Isometry3d to_world = camera.worldToCamera().inverse();
@@ -78,6 +80,11 @@ CalibrationRos::CalibrationRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   if (!(duration_ >= 5.0 && duration_ <= 3600.0)) {
     throw std::invalid_argument("~duration " + std::to_string(duration_) + " s must be within 5..3600");
   }
+  estimate_every_ = numberParam(pnh_, "estimate_every", 10.0);
+  if (!(estimate_every_ == 0.0 || (estimate_every_ >= 2.0 && estimate_every_ <= 600.0))) {
+    throw std::invalid_argument("~estimate_every " + std::to_string(estimate_every_) +
+                                " s must be 0 (no estimates) or within 2..600");
+  }
   for (const std::string& sensor : sensors) recordings_.push_back({sensor, {}});
   frustums_ = pnh_.advertise<visualization_msgs::MarkerArray>("frustums", 1, true);
   for (size_t k = 0; k < sensors.size(); ++k) {
@@ -100,11 +107,12 @@ CalibrationRos::~CalibrationRos() {
 
 void CalibrationRos::onSkeletons(size_t sensor, const SkeletonArray::ConstPtr& skeletons) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (done_ || busy_) return;
+  if (done_ || finalising_) return;
   calib::Capture capture = calibrationCapture(*skeletons);
   if (first_stamp_ == 0.0 && !capture.users.empty()) {
     first_stamp_ = capture.stamp;
     collect_until_ = first_stamp_ + duration_;
+    next_estimate_ = first_stamp_ + estimate_every_;
   }
   auto& captures = recordings_[sensor].captures;
   if (!captures.empty() && capture.stamp <= captures.back().stamp) return;  // a repeat or a step back
@@ -122,43 +130,67 @@ void CalibrationRos::onCameraInfo(size_t sensor, const sensor_msgs::CameraInfo::
 }
 
 void CalibrationRos::onTimer() {
-  if (done_ || busy_) return;
+  if (done_ || finalising_) return;
   std::vector<calib::SensorRecording> recordings;
   std::map<std::string, core::CameraIntrinsics> intrinsics;
+  bool final = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     std::ostringstream progress;
-    for (const calib::SensorRecording& recording : recordings_) {
-      long seen = 0;
-      for (const calib::Capture& capture : recording.captures) seen += capture.users.empty() ? 0 : 1;
-      progress << " " << recording.name << " " << seen << "/" << recording.captures.size();
+    for (const calib::SensorProgress& sensor : calib::calibrationProgress(recordings_)) {
+      progress << "\n  " << sensor.text();
     }
     const double newest = ros::Time::now().toSec();
     if (first_stamp_ == 0.0) {
-      ROS_INFO_THROTTLE_NAMED(10.0, name_, "%s: waiting for a person (captures with someone / all:%s)",
+      ROS_INFO_THROTTLE_NAMED(10.0, name_, "%s: waiting for a person (captures with someone / all):%s",
                               name_.c_str(), progress.str().c_str());
       return;
     }
-    ROS_INFO_NAMED(name_, "%s: %.0f of %.0f s; captures with someone / all:%s", name_.c_str(),
+    ROS_INFO_NAMED(name_, "%s: %.0f of %.0f s (views shared with another sensor are what the calibration "
+                   "fits; walk where a sensor has few, or a narrow area):%s", name_.c_str(),
                    std::min(newest, collect_until_) - first_stamp_, collect_until_ - first_stamp_,
                    progress.str().c_str());
-    if (newest < collect_until_) return;
+    if (busy_) return;  // an estimate is still running: the next tick
+    final = newest >= collect_until_;
+    if (!final && (estimate_every_ == 0.0 || newest < next_estimate_)) return;
+    if (!final) next_estimate_ = newest + estimate_every_;
     recordings = recordings_;
     intrinsics = intrinsics_;
     busy_ = true;
+    finalising_ = final;
   }
   if (worker_.joinable()) worker_.join();
   // Off the callback queue: a minute of three sensors takes seconds to calibrate.
-  worker_ = std::thread(&CalibrationRos::calibrate, this, std::move(recordings), std::move(intrinsics));
+  worker_ = std::thread(&CalibrationRos::calibrate, this, std::move(recordings), std::move(intrinsics), final);
 }
 
 void CalibrationRos::calibrate(std::vector<calib::SensorRecording> recordings,
-                               std::map<std::string, core::CameraIntrinsics> intrinsics) {
+                               std::map<std::string, core::CameraIntrinsics> intrinsics, bool final) {
   try {
     const calib::CalibrationResult result = calib::calibrateRig(recordings, params_);
     std::string kept_from;
     const sim::RigConfig rig = calib::calibratedRig(result, initial_rig_, initial_rig_path_, intrinsics,
                                                     world_frame_, &kept_from);
+    visualization_msgs::MarkerArray markers;
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    markers.markers.push_back(clear);
+    for (size_t k = 0; k < rig.sensors.size(); ++k) {
+      markers.markers.push_back(frustumMarker(rig.sensors[k], world_frame_, static_cast<int>(k),
+                                              final ? "frustums" : "frustum_estimates",
+                                              final ? colour(0.2f, 0.8f, 1.0f) : colour(1.0f, 0.6f, 0.1f)));
+    }
+    if (!final) {
+      std::ostringstream sensors;
+      for (const calib::SensorCalibration& sensor : result.sensors) {
+        sensors << " " << sensor.name << " " << std::lround(1e3 * sensor.residual_median) << " mm";
+      }
+      ROS_INFO_NAMED(name_, "%s: estimate shown on %s (orange); residual medians:%s", name_.c_str(),
+                     frustums_.getTopic().c_str(), sensors.str().c_str());
+      frustums_.publish(markers);
+      busy_ = false;
+      return;
+    }
     const std::string source = std::to_string(std::lround(duration_)) + " s of live skeletons";
     std::ofstream file(output_);
     file << sim::rigConfigText(rig, calib::calibrationComment("calibration_node", source, result, kept_from));
@@ -174,19 +206,20 @@ void CalibrationRos::calibrate(std::vector<calib::SensorRecording> recordings,
     for (const std::string& warning : result.warnings) {
       ROS_WARN_NAMED(name_, "%s: %s", name_.c_str(), warning.c_str());
     }
-    visualization_msgs::MarkerArray markers;
-    for (size_t k = 0; k < rig.sensors.size(); ++k) {
-      markers.markers.push_back(frustumMarker(rig.sensors[k], world_frame_, static_cast<int>(k)));
-    }
     frustums_.publish(markers);
     ROS_INFO_NAMED(name_, "%s: rig file written: %s (world axes: %s)", name_.c_str(), output_.c_str(),
                    result.axes.c_str());
     done_ = true;
   } catch (const std::exception& error) {
     std::lock_guard<std::mutex> lock(mutex_);
-    collect_until_ += duration_;
-    ROS_ERROR_NAMED(name_, "%s: no calibration yet: %s; collecting for another %.0f s", name_.c_str(),
-                    error.what(), duration_);
+    if (final) {
+      collect_until_ += duration_;
+      finalising_ = false;
+      ROS_ERROR_NAMED(name_, "%s: no calibration yet: %s; collecting for another %.0f s", name_.c_str(),
+                      error.what(), duration_);
+    } else {
+      ROS_INFO_NAMED(name_, "%s: no estimate yet: %s", name_.c_str(), error.what());
+    }
   }
   busy_ = false;
 }

@@ -32,6 +32,7 @@ SimulationBagSummary writeSimulationBag(const SimulationBagOptions& options,
   summary.people = simulator.personCount();
   summary.duration = simulator.duration();
   summary.sensors = static_cast<int>(rig.sensors.size());
+  summary.clock_offsets = simulator.clockOffsets();
   const long total = simulator.captureCount();
   auto writeMocapUntil = [&](double t) {
     for (double time = summary.mocap_frames / options.mocap_rate; time <= t;

@@ -74,6 +74,12 @@ core::Skeleton RigSimulator::personTruthAt(int person, double t) const {
   return people_.at(person).skeletonAt(t);
 }
 
+std::vector<double> RigSimulator::clockOffsets() const {
+  std::vector<double> offsets;
+  for (const NiteErrorModel& tracker : trackers_) offsets.push_back(tracker.clockOffset());
+  return offsets;
+}
+
 long RigSimulator::captureCount() const {
   long count = 0;
   for (size_t k = 0; k < rig_.sensors.size(); ++k) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "skeleton_fusion/calib/calibration_progress.h"
 #include "skeleton_fusion/calib/rig_calibration.h"
 #include "skeleton_fusion/core/pinhole_camera.h"
 
@@ -319,4 +320,42 @@ TEST(RigCalibration, BadInputNamesTheSensorAndWhatToDo) {
   const std::string degenerate = errorOf({record("s1", poses[0], still, options), record("s2", poses[1], still, options)});
   EXPECT_NE(degenerate.find("sensor s2 cannot be placed"), std::string::npos) << degenerate;
   EXPECT_NE(degenerate.find("hardly moved"), std::string::npos) << degenerate;
+}
+
+// Two sensors by hand: A sees someone at 0.0, 0.1, 0.2 s, B at 0.13 and 0.5 s (and nobody at
+// 0.3 s); with a 50 ms window A's 0.1 (B's 0.13 is 30 ms away) and B's 0.13 are shared.
+// A's torsos at depths 1, 2, 3 m and angles 0, +45, -45 degrees: with no percentile trimming
+// the area is 1-3 m deep and 90 degrees wide.
+TEST(CalibrationProgress, CountsSharedViewsAndTheAreaCoveredByHand) {
+  const auto torsoAt = [](double x, double z) {
+    calib::UserSkeleton user;
+    user.user_id = 1;
+    user.skeleton.positions[core::kTorso] = Eigen::Vector3d(x, 0.0, z);
+    user.skeleton.confidences[core::kTorso] = 1.0;
+    return user;
+  };
+  calib::SensorRecording a{"a", {}}, b{"b", {}};
+  a.captures = {{0.0, {torsoAt(0.0, 1.0)}}, {0.1, {torsoAt(2.0, 2.0)}}, {0.2, {torsoAt(-3.0, 3.0)}}};
+  b.captures = {{0.13, {torsoAt(0.0, 2.0)}}, {0.3, {}}, {0.5, {torsoAt(0.0, 2.0)}}};
+  calib::ProgressParams params;
+  params.percentile = 0.0;
+  const std::vector<calib::SensorProgress> progress = calib::calibrationProgress({a, b}, params);
+  ASSERT_EQ(progress.size(), 2u);
+  EXPECT_EQ(progress[0].captures, 3);
+  EXPECT_EQ(progress[0].with_someone, 3);
+  EXPECT_EQ(progress[0].shared_views, 1);
+  EXPECT_EQ(progress[1].captures, 3);
+  EXPECT_EQ(progress[1].with_someone, 2);
+  EXPECT_EQ(progress[1].shared_views, 1);
+  EXPECT_DOUBLE_EQ(progress[0].nearest, 1.0);
+  EXPECT_DOUBLE_EQ(progress[0].farthest, 3.0);
+  EXPECT_NEAR(progress[0].width_degrees, 90.0, 1e-9);
+  EXPECT_NEAR(progress[1].width_degrees, 0.0, 1e-9);
+  EXPECT_EQ(progress[0].text(), "a: 3/3 with someone, 1 shared, area 1.0-3.0 m deep, 90 deg wide");
+  // A torso of NiTE's inferred confidence (0.5) does not count for the area.
+  b.captures = {{0.13, {torsoAt(0.0, 2.0)}}};
+  b.captures[0].users[0].skeleton.confidences[core::kTorso] = 0.5;
+  const calib::SensorProgress unsure = calib::calibrationProgress({a, b}, params)[1];
+  EXPECT_EQ(unsure.nearest, 0.0);
+  EXPECT_EQ(unsure.text(), "b: 1/1 with someone, 1 shared, nobody confidently seen yet");
 }

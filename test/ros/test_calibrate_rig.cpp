@@ -8,9 +8,11 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <fstream>
+#include <limits>
 
 #include "skeleton_fusion/calib/rig_calibration.h"
 #include "skeleton_fusion/config/fusion_params_file.h"
@@ -30,7 +32,8 @@ namespace {
 const std::string kConfig = SKELETON_FUSION_SOURCE_DIR "/config/";
 
 std::string simulate(const std::string& name, const std::string& rig_file, const std::vector<std::string>& motions,
-                     const std::string& scene_file, double duration, unsigned seed = 1) {
+                     const std::string& scene_file, double duration, unsigned seed = 1,
+                     std::vector<double>* true_clock_offsets = nullptr) {
   const std::string path = testing::TempDir() + "calibrate_" + name + ".bag";
   sf::SimulationBagOptions options;
   options.simulation.rig_file = rig_file;
@@ -40,7 +43,8 @@ std::string simulate(const std::string& name, const std::string& rig_file, const
   options.simulation.duration = duration;
   options.simulation.seed = seed;
   options.output = path;
-  sf::writeSimulationBag(options);
+  const sf::SimulationBagSummary summary = sf::writeSimulationBag(options);
+  if (true_clock_offsets) *true_clock_offsets = summary.clock_offsets;
   return path;
 }
 
@@ -53,11 +57,20 @@ std::string writeFile(const std::string& name, const std::string& text) {
 struct Errors {
   double worst_position = 0.0, worst_angle = 0.0;                    // in the world, as is
   double worst_relative_position = 0.0, worst_relative_angle = 0.0;  // relative to the reference
+  double worst_clock_offset = 0.0;  // s, against the simulated clocks (when given)
 };
+
+std::string clockErrorText(double error) {
+  if (!std::isfinite(error)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.1f ms", error * 1e3);
+  return text;
+}
 
 // Calibrates the bag and compares each sensor with the rig file's (printed for the README).
 Errors calibrateAndCompare(const std::string& what, const std::string& bag_path, const std::string& rig_file,
-                           calib::CalibrationResult* out = nullptr) {
+                           calib::CalibrationResult* out = nullptr,
+                           const std::vector<double>& true_clock_offsets = {}) {
   const sf::CalibrationBag bag = sf::readCalibrationBag(bag_path, {});
   const calib::CalibrationResult result = calib::calibrateRig(bag.recordings);
   const sf::sim::RigConfig truth = sf::sim::loadRigConfig(rig_file);
@@ -71,15 +84,25 @@ Errors calibrateAndCompare(const std::string& what, const std::string& bag_path,
   };
   const Eigen::Isometry3d reference = result.sensors.front().optical_to_world;
   const Eigen::Isometry3d true_reference = true_pose(result.sensors.front().name);
+  // The reference's clock is the calibration's: the truth of the others is relative to it.
+  const auto true_clock = [&truth, &true_clock_offsets](const std::string& name) {
+    for (size_t k = 0; k < truth.sensors.size() && k < true_clock_offsets.size(); ++k) {
+      if (truth.sensors[k].name == name) return true_clock_offsets[k];
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const double reference_clock = true_clock(result.sensors.front().name);
   for (const auto& sensor : result.sensors) {
+    const double clock_error = sensor.clock_offset - (true_clock(sensor.name) - reference_clock);
+    if (std::isfinite(clock_error)) errors.worst_clock_offset = std::max(errors.worst_clock_offset, std::abs(clock_error));
     const calib::PoseError world = calib::poseError(sensor.optical_to_world, true_pose(sensor.name));
     const calib::PoseError relative =
         calib::poseError(reference.inverse() * sensor.optical_to_world, true_reference.inverse() * true_pose(sensor.name));
     std::printf("[calibration] %-24s %-8s world %5.2f cm %5.2f deg, relative %5.2f cm %5.2f deg, residual "
-                "median %5.1f mm p95 %5.1f mm, %5ld pairs, clock %+6.1f ms, from %s\n",
+                "median %5.1f mm p95 %5.1f mm, %5ld pairs, clock %+6.1f ms (error %s), from %s\n",
                 what.c_str(), sensor.name.c_str(), world.position * 100, world.angle, relative.position * 100,
                 relative.angle, sensor.residual_median * 1e3, sensor.residual_p95 * 1e3, sensor.pairs,
-                sensor.clock_offset * 1e3, sensor.reached_from.empty() ? "-" : sensor.reached_from.c_str());
+                sensor.clock_offset * 1e3, clockErrorText(clock_error).c_str(), sensor.reached_from.empty() ? "-" : sensor.reached_from.c_str());
     errors.worst_position = std::max(errors.worst_position, world.position);
     errors.worst_angle = std::max(errors.worst_angle, world.angle);
     errors.worst_relative_position = std::max(errors.worst_relative_position, relative.position);
@@ -139,17 +162,34 @@ std::pair<double, double> fusedError(const std::string& fused_bag) {
 TEST(CalibrateRig, Rig3And4FromAWalkWithinADegreeAndTwoCentimetres) {
   for (const std::string rig : {"rig_3_xtion", "rig_4_xtion"}) {
     const std::string rig_file = kConfig + rig + ".yaml";
-    const std::string bag = simulate(rig, rig_file, {"builtin:walk_circle"}, "", 15.0);
-    const Errors errors = calibrateAndCompare(rig + " walk_circle 15 s", bag, rig_file);
+    std::vector<double> clocks;
+    const std::string bag = simulate(rig, rig_file, {"builtin:walk_circle"}, "", 15.0, 1, &clocks);
+    const Errors errors = calibrateAndCompare(rig + " walk_circle 15 s", bag, rig_file, nullptr, clocks);
+    EXPECT_LT(errors.worst_clock_offset, 0.005) << rig;
     EXPECT_LT(errors.worst_relative_angle, 1.0) << rig;
     EXPECT_LT(errors.worst_relative_position, 0.02) << rig;
     // The world frame is found from the floor and the walk, not from the rig file: its origin
     // is below the centre of the area the torso covered, which in truth is 1.5 cm from the rig
     // file's origin for this walk (it starts at (1, 0) with a weight shift), so the world
-    // positions are within 2.5 cm, not 2 (measured: 2.1 cm rig_3, 2.4 cm rig_4).
+    // positions are within 2.5 cm, not 2 (measured: 2.05 cm rig_3, 2.33 cm rig_4).
     EXPECT_LT(errors.worst_angle, 1.0) << rig;
     EXPECT_LT(errors.worst_position, 0.025) << rig;
   }
+}
+
+TEST(CalibrateRig, TenSensorsOnACircle) {
+  // test/ros/rig_10_xtion.yaml: ten Xtions 36 degrees apart on a 2.5 m circle; each pair of
+  // neighbours overlaps, the far ones see the walker's other side only.
+  const std::string rig_file = SKELETON_FUSION_SOURCE_DIR "/test/ros/rig_10_xtion.yaml";
+  std::vector<double> clocks;
+  const std::string bag = simulate("rig_10", rig_file, {"builtin:walk_circle"}, "", 15.0, 1, &clocks);
+  calib::CalibrationResult result;
+  const Errors errors = calibrateAndCompare("rig_10_xtion walk_circle 15 s", bag, rig_file, &result, clocks);
+  EXPECT_LT(errors.worst_relative_angle, 1.0);
+  EXPECT_LT(errors.worst_relative_position, 0.02);
+  EXPECT_LT(errors.worst_angle, 1.0);
+  EXPECT_LT(errors.worst_position, 0.025);  // as above: the world's origin is the walk's
+  EXPECT_LT(errors.worst_clock_offset, 0.005);
 }
 
 TEST(CalibrateRig, ASecondPersonForPartOfTheTime) {

@@ -15,7 +15,7 @@
 //    refit matters: a steady walk's time offset is nearly a rotation (on a circle) or a
 //    translation (on a line) of B's frame; only the limbs' swing tells them apart). Then the
 //    pose and the offset together by Gauss-Newton on B's captures as they are, each moved by
-//    its velocity to A's instant (interpolating would average two noisy captures and pull the
+//    its velocity (the slope over velocity_half_window captures either side) to A's instant (interpolating would average two noisy captures and pull the
 //    offset to half a frame). Then 2. again at that offset.
 // 4. Limbs: every joint of each matched user pair, B's skeleton taken in the labelling (as it
 //    is or left and right exchanged) nearer A's under the anchor fit; the final fit with
@@ -42,6 +42,7 @@ struct PairwiseParams {
   unsigned seed = 1;
   double max_clock_offset = 0.15;  // s searched either way
   double clock_step = 0.002;       // s, the grid's step
+  int velocity_half_window = 3;    // captures either side of B's whose joints give its velocity
   long min_frames = 30;            // user pairs that agree, at least
   // m: the matched anchors' spread (standard deviation) across their main axis, at least;
   // below it the person stood still (the anchors of a standing person lie on a vertical line).

@@ -1,5 +1,7 @@
 // The rig calibration live (calibrate.launch): collects every sensor's skeletons for
-// ~duration seconds while a person walks around the rig, logging each sensor's progress, then
+// ~duration seconds while a person walks around the rig, logging each sensor's progress every
+// 2 s (captures with someone, views shared with another sensor, the area of its view covered)
+// and showing an estimate of every sensor's frustum every ~estimate_every seconds, then
 // calibrates (calib/rig_calibration.h, the same as calibrate_rig on a bag), writes the rig file
 // and shows each sensor's estimated frustum in rviz. A calibration that cannot be made yet (a
 // sensor that saw nobody, too few common views) is logged with the sensor and what to do, and
@@ -12,8 +14,10 @@
 //   ~reference   (string) the sensor the world's x axis points at ("": the first)
 //   ~world_frame (string) the rig file's world frame   world
 //   ~duration    (double) s of collection, counted from the first skeleton, 5 to 3600   60
+//   ~estimate_every (double) s between the estimates shown while collecting, 2 to 600; 0: none   10
 // Subscribes <sensor>/skeletons (and <sensor>/camera_info for the intrinsics when there is no
-// ~rig). Publishes ~frustums (MarkerArray, latched): each calibrated sensor's field of view.
+// ~rig). Publishes ~frustums (MarkerArray, latched): each sensor's field of view, namespace
+// "frustum_estimates" (orange) while collecting, "frustums" (cyan) once the rig file is written.
 #pragma once
 
 #include <ros/ros.h>
@@ -43,14 +47,16 @@ class CalibrationRos {
   void onSkeletons(size_t sensor, const SkeletonArray::ConstPtr& skeletons);
   void onCameraInfo(size_t sensor, const sensor_msgs::CameraInfo::ConstPtr& info);
   void onTimer();
+  // final: write the rig file (else an estimate, shown only); off the callback queue.
   void calibrate(std::vector<calib::SensorRecording> recordings,
-                 std::map<std::string, core::CameraIntrinsics> intrinsics);
+                 std::map<std::string, core::CameraIntrinsics> intrinsics, bool final);
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, output_, initial_rig_path_, world_frame_;
   sim::RigConfig initial_rig_;
   calib::CalibrationParams params_;
   double duration_ = 60.0;
+  double estimate_every_ = 10.0;
   std::vector<ros::Subscriber> subscribers_;
   ros::Publisher frustums_;
   ros::WallTimer timer_;
@@ -60,8 +66,10 @@ class CalibrationRos {
   std::map<std::string, core::CameraIntrinsics> intrinsics_;
   double first_stamp_ = 0.0;  // ROS time of the first skeleton; 0 before any
   double collect_until_ = 0.0;
+  double next_estimate_ = 0.0;  // ROS time of the next estimate shown
   std::thread worker_;
-  std::atomic<bool> busy_{false}, done_{false};
+  // busy_: a calibration (estimate or final) is running; finalising_: the collection is over.
+  std::atomic<bool> busy_{false}, finalising_{false}, done_{false};
 };
 
 }  // namespace skeleton_fusion

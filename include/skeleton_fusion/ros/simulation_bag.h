@@ -11,6 +11,7 @@
 #include <boost/make_shared.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "skeleton_fusion/sim/simulation_spec.h"
 
@@ -30,6 +31,7 @@ struct SimulationBagSummary {
   int sensors = 0;
   long captures = 0;
   long mocap_frames = 0;
+  std::vector<double> clock_offsets;  // s per sensor, SIMULATION TRUTH (tests of the calibration)
 };
 
 // The connection header of a latched /tf_static in a bag (as tf2's static broadcaster

@@ -80,6 +80,9 @@ class RigSimulator {
   }
   // Captures in all: the sum over sensors of those within the scene.
   long captureCount() const;
+  // SIMULATION TRUTH ONLY (tests of the calibration's clock offsets): each sensor's clock
+  // offset in seconds, in the rig's order (its stamps read the true time plus this).
+  std::vector<double> clockOffsets() const;
 
  private:
   // The user map: each pixel's nearest person (or none) labelled, with ragged edges.
