@@ -58,7 +58,27 @@ struct Errors {
   double worst_position = 0.0, worst_angle = 0.0;                    // in the world, as is
   double worst_relative_position = 0.0, worst_relative_angle = 0.0;  // relative to the reference
   double worst_clock_offset = 0.0;  // s, against the simulated clocks (when given)
+  // Against the true poses in the world the convention gives the true motion (world_frame.h
+  // on the MoCap skeletons): the calibration's error alone, without the difference between
+  // the walk's centre and the rig file's origin.
+  double worst_convention_position = 0.0, worst_convention_angle = 0.0;
 };
+
+// The world frame of the convention (calib/world_frame.h) found from the bag's MoCap
+// skeletons of the walker (the first person), in the rig file's world: where the
+// calibration's world should be when the walker is the only one the sensors see long.
+Eigen::Isometry3d conventionWorld(const std::string& bag_path, const Eigen::Vector3d& reference_position) {
+  rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+  std::vector<sf::core::Skeleton> skeletons;
+  for (const rosbag::MessageInstance& message : rosbag::View(bag, rosbag::TopicQuery("/mocap/skeletons"))) {
+    auto frame = message.instantiate<sf::SkeletonArray>();
+    if (!frame) continue;
+    for (const auto& skeleton : frame->skeletons) {
+      if (skeleton.user_id == 1) skeletons.push_back(sf::fromMsg(skeleton));  // the walker
+    }
+  }
+  return calib::worldFrameOf(skeletons, reference_position).common_to_world;
+}
 
 std::string clockErrorText(double error) {
   if (!std::isfinite(error)) return "-";
@@ -92,19 +112,24 @@ Errors calibrateAndCompare(const std::string& what, const std::string& bag_path,
     return std::numeric_limits<double>::quiet_NaN();
   };
   const double reference_clock = true_clock(result.sensors.front().name);
+  const Eigen::Isometry3d convention = conventionWorld(bag_path, true_reference.translation());
   for (const auto& sensor : result.sensors) {
+    const calib::PoseError conventional = calib::poseError(sensor.optical_to_world, convention * true_pose(sensor.name));
     const double clock_error = sensor.clock_offset - (true_clock(sensor.name) - reference_clock);
     if (std::isfinite(clock_error)) errors.worst_clock_offset = std::max(errors.worst_clock_offset, std::abs(clock_error));
     const calib::PoseError world = calib::poseError(sensor.optical_to_world, true_pose(sensor.name));
     const calib::PoseError relative =
         calib::poseError(reference.inverse() * sensor.optical_to_world, true_reference.inverse() * true_pose(sensor.name));
-    std::printf("[calibration] %-24s %-8s world %5.2f cm %5.2f deg, relative %5.2f cm %5.2f deg, residual "
+    std::printf("[calibration] %-24s %-8s world %5.2f cm %5.2f deg (convention %5.2f cm %5.2f deg), relative %5.2f cm %5.2f deg, residual "
                 "median %5.1f mm p95 %5.1f mm, %5ld pairs, clock %+6.1f ms (error %s), from %s\n",
-                what.c_str(), sensor.name.c_str(), world.position * 100, world.angle, relative.position * 100,
+                what.c_str(), sensor.name.c_str(), world.position * 100, world.angle, conventional.position * 100,
+                conventional.angle, relative.position * 100,
                 relative.angle, sensor.residual_median * 1e3, sensor.residual_p95 * 1e3, sensor.pairs,
                 sensor.clock_offset * 1e3, clockErrorText(clock_error).c_str(), sensor.reached_from.empty() ? "-" : sensor.reached_from.c_str());
     errors.worst_position = std::max(errors.worst_position, world.position);
     errors.worst_angle = std::max(errors.worst_angle, world.angle);
+    errors.worst_convention_position = std::max(errors.worst_convention_position, conventional.position);
+    errors.worst_convention_angle = std::max(errors.worst_convention_angle, conventional.angle);
     errors.worst_relative_position = std::max(errors.worst_relative_position, relative.position);
     errors.worst_relative_angle = std::max(errors.worst_relative_angle, relative.angle);
   }
@@ -174,6 +199,8 @@ TEST(CalibrateRig, Rig3And4FromAWalkWithinADegreeAndTwoCentimetres) {
     // positions are within 2.5 cm, not 2 (measured: 2.05 cm rig_3, 2.33 cm rig_4).
     EXPECT_LT(errors.worst_angle, 1.0) << rig;
     EXPECT_LT(errors.worst_position, 0.025) << rig;
+    EXPECT_LT(errors.worst_convention_angle, 1.0) << rig;
+    EXPECT_LT(errors.worst_convention_position, 0.02) << rig;
   }
 }
 
@@ -190,6 +217,8 @@ TEST(CalibrateRig, TenSensorsOnACircle) {
   EXPECT_LT(errors.worst_angle, 1.0);
   EXPECT_LT(errors.worst_position, 0.025);  // as above: the world's origin is the walk's
   EXPECT_LT(errors.worst_clock_offset, 0.005);
+  EXPECT_LT(errors.worst_convention_angle, 1.0);
+  EXPECT_LT(errors.worst_convention_position, 0.02);
 }
 
 TEST(CalibrateRig, ASecondPersonForPartOfTheTime) {
@@ -212,6 +241,8 @@ people:
   EXPECT_LT(errors.worst_relative_position, 0.02);
   EXPECT_LT(errors.worst_angle, 1.0);
   EXPECT_LT(errors.worst_position, 0.025);  // as above: the world's origin is the walk's
+  EXPECT_LT(errors.worst_convention_angle, 1.0);
+  EXPECT_LT(errors.worst_convention_position, 0.02);
 }
 
 TEST(CalibrateRig, AClockOffsetIsFoundAndReported) {
