@@ -147,9 +147,30 @@ std::string calibrationError(const std::string& bag_path, const std::vector<std:
   return "";
 }
 
-// MPJPE (m) of /fusion/skeletons against /mocap/skeletons: as is, and after the best rigid
-// alignment of the two worlds (a calibrated world is the truth's up to a small rigid motion).
-std::pair<double, double> fusedError(const std::string& fused_bag) {
+// The truth of a fused bag moved by `transform`.
+std::deque<sf::SkeletonArray::ConstPtr> movedTruth(const std::deque<sf::SkeletonArray::ConstPtr>& truth,
+                                                   const Eigen::Isometry3d& transform) {
+  std::deque<sf::SkeletonArray::ConstPtr> moved;
+  for (const auto& frame : truth) {
+    auto copy = boost::make_shared<sf::SkeletonArray>(*frame);
+    for (auto& skeleton : copy->skeletons) {
+      skeleton = sf::toMsg(sf::core::transformed(sf::fromMsg(skeleton), transform), skeleton.user_id);
+    }
+    moved.push_back(copy);
+  }
+  return moved;
+}
+
+struct FusedError {
+  double as_is = 0.0;       // m, MPJPE against /mocap/skeletons as it is
+  double aligned = 0.0;     // after the best rigid alignment of the two worlds
+  double convention = 0.0;  // the truth in the world of the convention (no fit to the output)
+};
+
+// MPJPE of /fusion/skeletons against /mocap/skeletons: as is, after the best rigid alignment of
+// the two worlds (a calibrated world is the truth's up to a small rigid motion), and with the
+// truth moved into the world the calibration's convention gives it (`convention`).
+FusedError fusedError(const std::string& fused_bag, const Eigen::Isometry3d& convention) {
   rosbag::Bag bag(fused_bag, rosbag::bagmode::Read);
   std::vector<sf::SkeletonArray::ConstPtr> fused;
   std::deque<sf::SkeletonArray::ConstPtr> truth;
@@ -171,15 +192,8 @@ std::pair<double, double> fusedError(const std::string& fused_bag) {
   }
   const sf::eval::SkeletonAlignment alignment = sf::eval::alignSkeletons(pairs);
   // The truth moved into the fused world, then the same error as above.
-  std::deque<sf::SkeletonArray::ConstPtr> moved;
-  for (const auto& frame : truth) {
-    auto copy = boost::make_shared<sf::SkeletonArray>(*frame);
-    for (auto& skeleton : copy->skeletons) {
-      skeleton = sf::toMsg(sf::core::transformed(sf::fromMsg(skeleton), alignment.fit.transform), skeleton.user_id);
-    }
-    moved.push_back(copy);
-  }
-  return {as_is, sf::test::errorAgainstTruth(fused, moved).mean};
+  return {as_is, sf::test::errorAgainstTruth(fused, movedTruth(truth, alignment.fit.transform)).mean,
+          sf::test::errorAgainstTruth(fused, movedTruth(truth, convention)).mean};
 }
 
 }  // namespace
@@ -318,12 +332,16 @@ TEST(CalibrateRig, TheFusionOnTheCalibratedRigIsAsAccurateAsOnTheTrueOne) {
   options.output = testing::TempDir() + "calibrate_fused_calibrated.bag";
   const sf::BagFusionSummary summary = sf::fuseBag(options);
   EXPECT_EQ(summary.no_transform, 0);
-  const auto [true_as_is, true_aligned] = fusedError(testing::TempDir() + "calibrate_fused_true.bag");
-  const auto [calibrated_as_is, calibrated_aligned] = fusedError(options.output);
-  std::printf("[calibration] fused MPJPE: true rig %.1f mm (aligned %.1f), calibrated rig %.1f mm (aligned %.1f)\n",
-              true_as_is * 1e3, true_aligned * 1e3, calibrated_as_is * 1e3, calibrated_aligned * 1e3);
-  EXPECT_LT(calibrated_aligned, 1.05 * true_aligned);
-  EXPECT_LT(calibrated_as_is, 1.05 * true_as_is + 0.01);
+  const Eigen::Isometry3d convention =
+      conventionWorld(bag, sf::sim::loadRigConfig(rig_file).sensors.front().opticalToWorld().translation());
+  const FusedError on_true = fusedError(testing::TempDir() + "calibrate_fused_true.bag", Eigen::Isometry3d::Identity());
+  const FusedError on_calibrated = fusedError(options.output, convention);
+  std::printf("[calibration] fused MPJPE: true rig %.1f mm (aligned %.1f), calibrated rig %.1f mm (aligned %.1f, "
+              "truth in the convention's world %.1f)\n", on_true.as_is * 1e3, on_true.aligned * 1e3,
+              on_calibrated.as_is * 1e3, on_calibrated.aligned * 1e3, on_calibrated.convention * 1e3);
+  EXPECT_LT(on_calibrated.aligned, 1.05 * on_true.aligned);
+  EXPECT_LT(on_calibrated.convention, 1.05 * on_true.as_is);
+  EXPECT_LT(on_calibrated.as_is, 1.05 * on_true.as_is + 0.01);
 
   // The output's /tf_static holds the rig file's poses, not the bag's.
   rosbag::Bag fused(options.output, rosbag::bagmode::Read);
