@@ -524,4 +524,9 @@ if(CATKIN_ENABLE_TESTING)
   else()
     message(WARNING "Google Benchmark (libbenchmark-dev) not found: bench_fusion and bench_images are not built")
   endif()
+
+  # Fuzz targets (replayed here; fuzzed by scripts/test --sanitize), then what the sanitizer job
+  # builds: last, as it reads every test registered above.
+  include(test/fuzz/fuzz_targets.cmake)
+  include(test/sanitize/sanitize_checks.cmake)
 endif()

@@ -1,0 +1,3 @@
+method: paper
+window: 3
+kalman: {gate: 2.5}
