@@ -43,7 +43,10 @@ void SkeletonKalmanFilter::setParams(const KalmanParams& params) {
 void SkeletonKalmanFilter::mirror() {
   for (int joint = 0; joint < kJointCount; ++joint) {
     const int twin = mirroredJoint(joint);
-    if (twin > joint) std::swap(filters_[joint], filters_[twin]);
+    if (twin > joint) {
+      std::swap(filters_[joint], filters_[twin]);
+      std::swap(accepted_last_step_[joint], accepted_last_step_[twin]);  // it follows the filter
+    }
   }
   estimate_ = mirrored(estimate_);
   prediction_ = mirrored(prediction_);

@@ -108,3 +108,90 @@ TEST(SkeletonKalmanFilter, AMeasurementTenTimesNoisierPullsAHundredTimesLess) {
   EXPECT_GT(unweighted_pull, 0.03);  // two measurements alike: about half way
   EXPECT_LT(weighted_pull, 0.002);   // gains in the ratio of the variances, 1/100
 }
+
+// mirror(): the filter was following a swapped labelling. Each left joint's filter (state,
+// covariance) becomes its right twin's and back, head, neck and torso stay, the estimate and
+// the prediction are mirrored, and the next step takes the swapped labelling's measurements.
+TEST(SkeletonKalmanFilter, MirrorSwapsTheLeftAndRightJointsStatesAndCovariances) {
+  // Joint j at (0.5 j, 0.2, 1) (twins 1.5 m apart), moving at 0.2 m/s along y; the left
+  // joints get a second sensor in the second step, so their covariances differ from their twins'.
+  auto at = [](int joint, double t) {
+    return Eigen::Vector3d(0.5 * joint, 0.2 + 0.2 * t, 1.0);
+  };
+  const bool left[kJointCount] = {false, false, false, true, true, true, false, false, false,
+                                  true, true, true, false, false, false};
+  Skeleton first, second, second_left_only;
+  second_left_only.confidences.fill(0.0);
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    first.positions[joint] = at(joint, 0.0);
+    first.confidences[joint] = 1.0;
+    second.positions[joint] = at(joint, 0.05);
+    second.confidences[joint] = 1.0;
+    if (left[joint]) {
+      second_left_only.positions[joint] = at(joint, 0.05) + Eigen::Vector3d(0.0, 0.0, 0.01);
+      second_left_only.confidences[joint] = 1.0;
+    }
+  }
+  SkeletonKalmanFilter filter(1);
+  filter.step(0.0, {first});
+  filter.step(0.05, {second, second_left_only});
+
+  // By hand, the left hand's filter: starts at the first measurement (zero velocity), predicts
+  // 0.05 s, takes the first sensor's measurement (0.01 m from the prediction), then the second
+  // sensor's (0.01 m farther off in z: the larger innovation comes second).
+  JointKalmanFilter left_hand(1);
+  left_hand.initialize(at(kLeftHand, 0.0));
+  left_hand.predict(0.05);
+  ASSERT_TRUE(left_hand.update(at(kLeftHand, 0.05)));
+  ASSERT_TRUE(left_hand.update(at(kLeftHand, 0.05) + Eigen::Vector3d(0.0, 0.0, 0.01)));
+  JointKalmanFilter right_hand(1);
+  right_hand.initialize(at(kRightHand, 0.0));
+  right_hand.predict(0.05);
+  ASSERT_TRUE(right_hand.update(at(kRightHand, 0.05)));
+  ASSERT_LT((filter.jointFilter(kLeftHand).state() - left_hand.state()).norm(), 1e-12);
+  ASSERT_LT((filter.jointFilter(kRightHand).state() - right_hand.state()).norm(), 1e-12);
+  // Two updates against one: the twins' covariances differ, so a swap is visible.
+  ASSERT_LT(left_hand.covariance()(0, 0), right_hand.covariance()(0, 0) - 1e-6);
+  EXPECT_EQ(filter.acceptedLastStep()[kLeftHand], 2);
+  EXPECT_EQ(filter.acceptedLastStep()[kRightHand], 1);
+
+  std::array<JointKalmanFilter, kJointCount> before;
+  for (int joint = 0; joint < kJointCount; ++joint) before[joint] = filter.jointFilter(joint);
+  const Skeleton estimate = filter.estimate();
+  const Skeleton prediction = filter.prediction();
+  filter.mirror();
+
+  EXPECT_EQ(mirroredJoint(kLeftHand), kRightHand);
+  EXPECT_EQ(mirroredJoint(kHead), kHead);
+  // The right hand now has the left hand's hand-computed state and covariance, and back.
+  EXPECT_LT((filter.jointFilter(kRightHand).state() - left_hand.state()).norm(), 1e-12);
+  EXPECT_LT((filter.jointFilter(kRightHand).covariance() - left_hand.covariance()).norm(), 1e-12);
+  EXPECT_LT((filter.jointFilter(kLeftHand).state() - right_hand.state()).norm(), 1e-12);
+  EXPECT_LT((filter.jointFilter(kLeftHand).covariance() - right_hand.covariance()).norm(), 1e-12);
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    const int twin = mirroredJoint(joint);
+    EXPECT_EQ(filter.jointFilter(twin).state(), before[joint].state()) << jointName(joint);
+    EXPECT_EQ(filter.jointFilter(twin).covariance(), before[joint].covariance()) << jointName(joint);
+    EXPECT_EQ(filter.estimate().positions[twin], estimate.positions[joint]) << jointName(joint);
+    EXPECT_EQ(filter.estimate().confidences[twin], estimate.confidences[joint]) << jointName(joint);
+    EXPECT_EQ(filter.prediction().positions[twin], prediction.positions[joint]) << jointName(joint);
+    // What was accepted for a joint follows its filter.
+    EXPECT_EQ(filter.acceptedLastStep()[twin], left[joint] ? 2 : 1) << jointName(joint);
+  }
+  EXPECT_EQ(filter.estimate().positions[kRightHand], Eigen::Vector3d(left_hand.position()));
+
+  // The next step in the swapped labelling (the left hand's measurement labelled right, 1.5 m
+  // from the old right hand) is accepted for every joint; unmirrored, the hands' are rejected.
+  Skeleton third = mirrored(second);
+  for (Eigen::Vector3d& position : third.positions) position += Eigen::Vector3d(0.0, 0.01, 0.0);
+  SkeletonKalmanFilter unmirrored(1);
+  unmirrored.step(0.0, {first});
+  unmirrored.step(0.05, {second, second_left_only});
+  filter.step(0.05, {third});
+  unmirrored.step(0.05, {third});
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    EXPECT_EQ(filter.acceptedLastStep()[joint], 1) << jointName(joint);
+  }
+  EXPECT_EQ(unmirrored.acceptedLastStep()[kRightHand], 0);
+  EXPECT_EQ(unmirrored.acceptedLastStep()[kLeftHand], 0);
+}
