@@ -491,6 +491,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_bad_configuration skeleton_fusion_ros_common ${catkin_LIBRARIES} gtest)
   add_dependencies(test_bad_configuration fusion_node simulator_node evaluation_node xtion_driver_node
     skeleton_fusion_fusion_nodelet skeleton_fusion_simulator_nodelet)
+  # Shutdown while a group is being fused: the nodelet unloaded, fusion_node interrupted.
+  add_rostest_gtest(test_fusion_shutdown test/ros/fusion_shutdown.test test/ros/test_fusion_shutdown.cpp)
+  target_link_libraries(test_fusion_shutdown ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_fusion_shutdown fusion_node skeleton_fusion_fusion_nodelet
+    skeleton_fusion_simulator_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+  target_include_directories(test_fusion_shutdown PRIVATE include)
+  target_compile_definitions(test_fusion_shutdown PRIVATE FUSION_NODE_PATH="$<TARGET_FILE:fusion_node>")
 
   # Packaging: catkin_lint, rosrun without a file-system loop, each node's linkage, the tools'
   # command lines, the install space alone (scripts/test runs `catkin_make install` before ctest).
