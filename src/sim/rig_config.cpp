@@ -34,6 +34,23 @@ class RigReader {
     }
   }
 
+  // A size in pixels: a whole number checked before the conversion to int (a double beyond
+  // int's range converted is undefined behaviour; the fuzzer found width: 1e300).
+  int pixels(const YAML::Node& node, const std::string& where) const {
+    const double value = number(node, where);
+    if (!(value >= 0.0 && value <= 100000.0) || value != std::floor(value)) {
+      fail(where, std::to_string(value) + " is not a whole number of pixels in 0..100000");
+    }
+    return static_cast<int>(value);
+  }
+
+  std::string text(const YAML::Node& node, const std::string& where) const {
+    if (!node.IsScalar()) {
+      fail(where, "must be a name, not a list or map (line " + std::to_string(node.Mark().line + 1) + ")");
+    }
+    return node.Scalar();
+  }
+
   Eigen::Vector3d vector3(const YAML::Node& node, const std::string& where) const {
     if (!node.IsSequence() || node.size() != 3) fail(where, "must be a list of 3 numbers [x, y, z]");
     return {number(node[0], where + "[0]"), number(node[1], where + "[1]"),
@@ -56,7 +73,7 @@ class RigReader {
     SensorConfig sensor;
     std::string where = "sensors[" + std::to_string(index) + "]";
     if (!node.IsMap()) fail(where, "must be a map of keys");
-    sensor.name = require(node, "name", where).as<std::string>();
+    sensor.name = text(require(node, "name", where), where + ".name");
     if (sensor.name.empty() || sensor.name.find_first_of("/ ") != std::string::npos) {
       fail(where + ".name", "'" + sensor.name + "' must be a non-empty name without '/' or spaces");
     }
@@ -85,8 +102,8 @@ class RigReader {
     native.fy = number(require(intrinsics, "fy", at), at + ".fy");
     native.cx = number(require(intrinsics, "cx", at), at + ".cx");
     native.cy = number(require(intrinsics, "cy", at), at + ".cy");
-    native.width = static_cast<int>(number(require(intrinsics, "width", at), at + ".width"));
-    native.height = static_cast<int>(number(require(intrinsics, "height", at), at + ".height"));
+    native.width = pixels(require(intrinsics, "width", at), at + ".width");
+    native.height = pixels(require(intrinsics, "height", at), at + ".height");
     const std::string native_error = native.validationError();
     if (!native_error.empty()) fail(at, native_error);
     sensor.intrinsics = native;
@@ -95,8 +112,8 @@ class RigReader {
       if (!resolution.IsSequence() || resolution.size() != 2) {
         fail(where + ".resolution", "must be [width, height]");
       }
-      const int width = static_cast<int>(number(resolution[0], where + ".resolution[0]"));
-      const int height = static_cast<int>(number(resolution[1], where + ".resolution[1]"));
+      const int width = pixels(resolution[0], where + ".resolution[0]");
+      const int height = pixels(resolution[1], where + ".resolution[1]");
       if (width <= 0 || height <= 0 || width > native.width || height > native.height) {
         fail(where + ".resolution", std::to_string(width) + "x" + std::to_string(height) +
                                         " must be positive and at most the native " +
@@ -188,8 +205,10 @@ RigConfig parseRigConfig(const std::string& yaml_text, const std::string& source
   } catch (const YAML::Exception& error) {
     throw RigConfigError(source + ": not valid YAML: " + error.what());
   }
+  // A file of one scalar or a list: yaml-cpp's operator[] would throw its own BadSubscript.
+  if (!root.IsMap()) throw RigConfigError(source + ": must be a map with the key 'sensors'");
   RigConfig rig;
-  if (root["world_frame"]) rig.world_frame = root["world_frame"].as<std::string>();
+  if (root["world_frame"]) rig.world_frame = reader.text(root["world_frame"], "world_frame");
   const YAML::Node sensors = reader.require(root, "sensors", "rig");
   if (!sensors.IsSequence() || sensors.size() == 0) reader.fail("sensors", "must be a non-empty list");
   std::set<std::string> names;
