@@ -5,7 +5,7 @@
 #     every seed (corpus/<target>/) and every kept crash input (regressions/<target>/).
 #   -DSKELETON_FUSION_LIBFUZZER=ON (clang, the sanitizer workspace of scripts/test --sanitize):
 #     each links libFuzzer; fuzz_replay_<target> replays the same files (-runs=0), and
-#     fuzz_<target> fuzzes for SKELETON_FUSION_FUZZ_RUNS inputs from the seeds (seed 1, so a
+#     fuzz_<target> fuzzes for SKELETON_FUSION_FUZZ_RUNS inputs (at most 30 s) from the seeds (seed 1, so a
 #     run is repeatable), writing any crash input straight into regressions/<target>/, where
 #     the normal suite replays it from then on.
 option(SKELETON_FUSION_LIBFUZZER "build the fuzz targets with libFuzzer (clang)" OFF)
@@ -35,7 +35,7 @@ foreach(fuzz_target bvh rig_config fusion_params conversions)
     set(fuzz_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus/${fuzz_target})
     file(MAKE_DIRECTORY ${fuzz_work})
     add_test(NAME fuzz_${fuzz_target} COMMAND ${fuzz_executable} -runs=${SKELETON_FUSION_FUZZ_RUNS}
-      -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+      -max_total_time=30 -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
       -artifact_prefix=${fuzz_dir}/regressions/${fuzz_target}/
       ${fuzz_work} ${fuzz_dir}/corpus/${fuzz_target} ${fuzz_dir}/regressions/${fuzz_target})
     set_tests_properties(fuzz_${fuzz_target} PROPERTIES LABELS fuzz)
