@@ -91,6 +91,7 @@ void addStats(const FusionStats& from, FusionStats* to) {
   to->input.clamped_confidences += from.input.clamped_confidences;
   to->input.rejected_masks += from.input.rejected_masks;
   to->input.rejected_skeletons += from.input.rejected_skeletons;
+  to->input.empty_masks += from.input.empty_masks;
   to->labelling.back_views += from.labelling.back_views;
   to->labelling.bent_knee_views += from.labelling.bent_knee_views;
   to->labelling.relabellings += from.labelling.relabellings;

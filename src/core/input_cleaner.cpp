@@ -13,6 +13,10 @@ std::string sizeText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height);
 }
 
+bool hasPixel(const BinaryMask& mask) {
+  return std::any_of(mask.pixels.begin(), mask.pixels.end(), [](uint8_t pixel) { return pixel != 0; });
+}
+
 }  // namespace
 
 void InputCleaner::clean(const std::vector<SensorInput>& inputs,
@@ -37,6 +41,16 @@ void InputCleaner::clean(const std::vector<SensorInput>& inputs,
                           " does not match its camera's " +
                           sizeText(intrinsics.width, intrinsics.height) + "; the mask is ignored");
       ++counts_.rejected_masks;
+    } else if (!input.mask.empty() && !hasPixel(input.mask)) {
+      // NiTE's label of this user has no pixel (the user map lost them, or a driver labels
+      // the map otherwise). Scored against nothing, eq. 5 has no denominator and every
+      // hypothesis would be equally wrong; the sensor says nothing of this person's outline,
+      // so it is left out of the observation term, exactly as a sensor without masks.
+      if (input.has_skeleton) {
+        warnings->push_back(name + "user mask of " + sizeText(input.mask.width, input.mask.height) +
+                            " has no pixel of the person; fused without it (no observation term from this sensor)");
+        ++counts_.empty_masks;
+      }
     } else {
       sensor.mask_usable = !input.mask.empty();
     }

@@ -310,10 +310,15 @@ BagFusionSummary fuseBag(const BagFusionOptions& options,
               if (summary.refused_masks == 0) summary.first_refused_mask = where + problems.refused_mask;
               ++summary.refused_masks;
             }
-            const std::string unmasked = describeUnmaskedSkeletons(problems);
-            if (!unmasked.empty()) {
-              if (summary.unmasked_skeletons == 0) summary.first_unmasked_skeleton = where + unmasked;
-              summary.unmasked_skeletons += problems.unmaskedSkeletons();
+            if (!problems.unlabelled_users.empty()) {
+              if (summary.unlabelled_users == 0) summary.first_unlabelled_user = where + describeUnlabelledUsers(problems);
+              summary.unlabelled_users += static_cast<long>(problems.unlabelled_users.size());
+            }
+            if (!problems.users_without_pixels.empty()) {
+              if (summary.users_without_pixels == 0) {
+                summary.first_user_without_pixels = where + describeUsersWithoutPixels(problems);
+              }
+              summary.users_without_pixels += static_cast<long>(problems.users_without_pixels.size());
             }
             grouper.add(sensor, stamp.toSec(), std::move(input), message.getTime().toSec());
           } catch (const tf2::TransformException&) {

@@ -158,16 +158,27 @@ std::string maskCameraMismatch(int mask_width, int mask_height, int camera_width
   return text.str();
 }
 
-std::string describeUnmaskedSkeletons(const CaptureProblems& problems) {
+std::string describeUnlabelledUsers(const CaptureProblems& problems) {
   std::string text;
-  auto add = [&text](const std::string& part) { text += (text.empty() ? "" : "; ") + part; };
   for (int id : problems.unlabelled_users) {
-    add("user_id " + std::to_string(id) +
-        (id == 0 ? " is the mask's background label" : " is above the mask's 8-bit labels") +
-        ": fused without a mask");
+    text += (text.empty() ? "" : "; ") + ("user_id " + std::to_string(id)) +
+            (id == 0 ? " is the background label of the user mask (user labels 1.."
+                     : " is above " + std::to_string(kLargestMaskLabel) +
+                           ", the largest label of a mono8 user mask (user labels 1..") +
+            std::to_string(kLargestMaskLabel) + "): refused as a mask label, fused without a mask";
   }
+  return text;
+}
+
+std::string describeUsersWithoutPixels(const CaptureProblems& problems) {
+  if (problems.users_without_pixels.empty()) return "";
+  std::string labels;
+  for (int label : problems.labels_with_pixels) labels += (labels.empty() ? "" : ", ") + std::to_string(label);
+  std::string text;
   for (int id : problems.users_without_pixels) {
-    add("user_id " + std::to_string(id) + " has no pixel in the user mask: fused without a mask");
+    text += (text.empty() ? "" : "; ") + ("user_id " + std::to_string(id)) +
+            " has no pixel in the user mask (labels with pixels: " + (labels.empty() ? "none" : labels) +
+            "): fused without its mask (no observation term from this sensor)";
   }
   return text;
 }
@@ -213,7 +224,7 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
     found.far_joints.insert(found.far_joints.end(), far.begin(), far.end());
     user.has_skeleton = true;
     user.skeleton = core::transformed(in_sensor_frame, sensor_to_world);
-    if (person.user_id == 0 || person.user_id > 255) {
+    if (person.user_id == 0 || person.user_id > kLargestMaskLabel) {
       // Without a mask, any id will do: there is no label to carry it.
       if (user_mask) found.unlabelled_users.push_back(person.user_id);
     } else if (user_of_label[person.user_id] >= 0) {
@@ -228,6 +239,7 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
     // A label without a skeleton is a user NiTE segments but does not track (yet), kept for
     // its mask.
     for (auto& [label, mask] : masksFromLabelImage(*user_mask)) {
+      found.labels_with_pixels.push_back(label);
       int& index = user_of_label[label];
       if (index < 0) {
         index = static_cast<int>(frame.users.size());
@@ -238,7 +250,7 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
       frame.users[index].mask = std::move(mask);
     }
     for (const core::SensorUser& user : frame.users) {
-      if (user.has_skeleton && user.user_id > 0 && user.user_id <= 255 && user.mask.empty()) {
+      if (user.has_skeleton && user.user_id > 0 && user.user_id <= kLargestMaskLabel && user.mask.empty()) {
         found.users_without_pixels.push_back(user.user_id);
       }
     }

@@ -247,10 +247,15 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
     ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s: %s; the mask is left out", name_.c_str(),
                             sub.name.c_str(), problems.refused_mask.c_str());
   }
-  const std::string unmasked = describeUnmaskedSkeletons(problems);
-  if (!unmasked.empty()) {
+  const std::string unlabelled = describeUnlabelledUsers(problems);
+  if (!unlabelled.empty()) {
     ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s at %.3f: %s", name_.c_str(),
-                            sub.name.c_str(), stamp.toSec(), unmasked.c_str());
+                            sub.name.c_str(), stamp.toSec(), unlabelled.c_str());
+  }
+  const std::string without_pixels = describeUsersWithoutPixels(problems);
+  if (!without_pixels.empty()) {
+    ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s at %.3f: %s", name_.c_str(),
+                            sub.name.c_str(), stamp.toSec(), without_pixels.c_str());
   }
   double newest = 0.0;  // of any sensor, before this capture
   long resets = 0;
@@ -271,9 +276,13 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
       ++counters.refused_masks;
       counters.last_problem = problems.refused_mask;
     }
-    if (!unmasked.empty()) {
-      counters.unmasked_skeletons += problems.unmaskedSkeletons();
-      counters.last_problem = unmasked;
+    if (!unlabelled.empty()) {
+      counters.unlabelled_users += static_cast<long>(problems.unlabelled_users.size());
+      counters.last_problem = unlabelled;
+    }
+    if (!without_pixels.empty()) {
+      counters.users_without_pixels += static_cast<long>(problems.users_without_pixels.size());
+      counters.last_problem = without_pixels;
     }
     for (const SensorCounters& other : counters_) newest = std::max(newest, other.last_stamp);
     counters.last_stamp = stamp.toSec();
@@ -504,7 +513,8 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   status.add("captures without a transform", counters.no_transform);
   status.add("joints refused (farther than max_joint_distance)", counters.far_joints);
   status.add("masks left out (not camera_info's aspect ratio)", counters.refused_masks);
-  status.add("skeletons without a mask (user_id 0, over 255, or no pixel)", counters.unmasked_skeletons);
+  status.add("user_ids refused as mask labels (0, over 255; fused without a mask)", counters.unlabelled_users);
+  status.add("skeletons without a pixel in the user mask (fused without it)", counters.users_without_pixels);
   status.add("messages per second (last measured)", flood_guard_->lastRate(sensor));
   status.add("times unsubscribed for flooding", flood_guard_->stops(sensor));
   status.add("last problem", counters.last_problem);
@@ -551,6 +561,7 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("NaN or infinite joints ignored", engine.input.invalid_joints);
   status.add("masks refused (size vs camera_info)", engine.input.rejected_masks);
   status.add("skeletons behind their camera", engine.input.rejected_skeletons);
+  status.add("masks without a pixel of their person (left out)", engine.input.empty_masks);
   status.add("fused joints withheld (farther than max_joint_distance from every sensor)",
              withheld_joints_);
   status.add("Kalman measurements accepted", engine.gate.accepted);

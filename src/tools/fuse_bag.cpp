@@ -97,9 +97,15 @@ int main(int argc, char** argv) {
     if (!summary.first_refused_mask.empty()) {
       std::fprintf(stderr, "fuse_bag: first mask left out: %s\n", summary.first_refused_mask.c_str());
     }
-    if (!summary.first_unmasked_skeleton.empty()) {
-      std::fprintf(stderr, "fuse_bag: %ld skeletons fused without a mask; the first: %s\n",
-                   summary.unmasked_skeletons, summary.first_unmasked_skeleton.c_str());
+    if (!summary.first_unlabelled_user.empty()) {
+      std::fprintf(stderr, "fuse_bag: %ld skeletons with a user_id no mask label can carry, fused "
+                   "without a mask; the first: %s\n",
+                   summary.unlabelled_users, summary.first_unlabelled_user.c_str());
+    }
+    if (!summary.first_user_without_pixels.empty()) {
+      std::fprintf(stderr, "fuse_bag: %ld skeletons without a pixel in their user mask, fused "
+                   "without it; the first: %s\n",
+                   summary.users_without_pixels, summary.first_user_without_pixels.c_str());
     }
     std::fprintf(stderr,
                  "fuse_bag: %ld tracks started, %ld ended; %ld sensor skeletons associated, %ld "

@@ -165,12 +165,14 @@ TEST(FusionEngine, MismatchedOrEmptyMasksLoseOnlyTheMask) {
   FusionEngine engine(paramsFor(FusionMethod::kViterbiOnly));
   std::vector<SensorInput> inputs = twoSensorFrame(0.0, {0.0, 0.3, 0.0});
   inputs[0].mask = BinaryMask(80, 60);  // camera is 160x120
-  inputs[1].mask = BinaryMask(160, 120);  // empty: no information, no division by zero
+  inputs[1].mask = BinaryMask(160, 120);  // no pixel: no information, fused without it
   const FusionOutput output = engine.process(0.0, inputs);
   EXPECT_TRUE(output.valid);
   EXPECT_EQ(engine.stats().input.rejected_masks, 1);
-  ASSERT_EQ(output.warnings.size(), 1u);
+  EXPECT_EQ(engine.stats().input.empty_masks, 1);
+  ASSERT_EQ(output.warnings.size(), 2u);
   EXPECT_NE(output.warnings[0].find("80x60"), std::string::npos) << output.warnings[0];
+  EXPECT_NE(output.warnings[1].find("has no pixel of the person"), std::string::npos) << output.warnings[1];
   // A camera with zeros: its mask is ignored, the skeleton still counts.
   inputs = twoSensorFrame(1.0 / 30.0, {0.0, 0.3, 0.0});
   inputs[1].camera = PinholeCamera(CameraIntrinsics(), Eigen::Isometry3d::Identity());

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "skeleton_fusion/core/hypothesis_scorer.h"
+#include "skeleton_fusion/core/input_cleaner.h"
 #include "synthetic_scene.h"
 
 using namespace skeleton_fusion::core;
@@ -42,6 +43,70 @@ TEST(HypothesisScorer, ObservationCostIsEquationSixAndAMirroredCopyCostsItsOrigi
   sensors[1].mask_usable = false;
   scorer.prepareViews(inputs, sensors);
   EXPECT_EQ(scorer.viewCount(), 1);
+}
+
+TEST(HypothesisScorer, AMaskWithoutPixelsScoresAsNoMaskAtAll) {
+  // Three sensors; sensor 1's mask of its person has no pixel. The cleaner leaves it out (and
+  // counts it), so every hypothesis costs what it costs when sensor 1 has no mask: eq. 6 over
+  // sensors 0 and 2 alone, hand-computed here.
+  const std::vector<PinholeCamera> cameras = ringOfCameras(3, 3.0, 160, 120);
+  const Skeleton truth = walkingSkeleton(0.7);
+  const SilhouetteRenderer renderer;
+  std::vector<SensorInput> inputs(3);
+  for (int k = 0; k < 3; ++k) {
+    inputs[k].has_skeleton = true;
+    inputs[k].skeleton = truth;
+    inputs[k].camera = cameras[k];
+    inputs[k].mask = renderer.renderMask(truth, cameras[k]);
+  }
+  std::vector<SensorInput> emptied = inputs;
+  emptied[1].mask = BinaryMask(160, 120);
+  std::vector<SensorInput> absent = inputs;
+  absent[1].mask = BinaryMask();
+  std::vector<CleanSensor> emptied_sensors;
+  std::vector<CleanSensor> absent_sensors;
+  std::vector<std::string> warnings;
+  InputCleaner emptied_cleaner;
+  InputCleaner absent_cleaner;
+  emptied_cleaner.clean(emptied, &emptied_sensors, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("sensor 1: user mask of 160x120 has no pixel"), std::string::npos) << warnings[0];
+  EXPECT_EQ(emptied_cleaner.counts().empty_masks, 1);
+  warnings.clear();
+  absent_cleaner.clean(absent, &absent_sensors, &warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(absent_cleaner.counts().empty_masks, 0);
+  EXPECT_FALSE(emptied_sensors[1].mask_usable);
+  EXPECT_TRUE(emptied_sensors[0].mask_usable && emptied_sensors[2].mask_usable);
+
+  const ObservationParams observation{0.1, 0.1};
+  HypothesisScorer with_emptied(observation, DynamicModel(), true, 160);
+  HypothesisScorer with_absent(observation, DynamicModel(), true, 160);
+  with_emptied.prepareViews(emptied, emptied_sensors);
+  with_absent.prepareViews(absent, absent_sensors);
+  EXPECT_EQ(with_emptied.viewCount(), 2);
+  EXPECT_EQ(with_absent.viewCount(), 2);
+  const Skeleton off = shifted(truth, {0.15, -0.1, 0.0});
+  const std::vector<Hypothesis> hypotheses = {{HypothesisKind::kSensor, 0, truth, {}},
+                                              {HypothesisKind::kSensor, 1, off, {}},
+                                              {HypothesisKind::kMirroredSensor, 1, mirrored(off), {}}};
+  std::vector<double> emptied_costs;
+  std::vector<double> absent_costs;
+  with_emptied.observationCosts(hypotheses, nullptr, &emptied_costs);
+  with_absent.observationCosts(hypotheses, nullptr, &absent_costs);
+  ASSERT_EQ(emptied_costs.size(), 3u);
+  EXPECT_EQ(emptied_costs, absent_costs);
+  // The truth: D = 0 in sensors 0 and 2, 2 (0 - 0.1)^2 / 0.1^2; the shifted one by hand.
+  EXPECT_NEAR(emptied_costs[0], 2.0, 1e-9);
+  double expected = 0.0;
+  for (int k : {0, 2}) {
+    Silhouette silhouette;
+    renderer.render(off, cameras[k], &silhouette);
+    const double d = normalisedXor(silhouette, RowPrefixCounts(inputs[k].mask));
+    expected += (d - 0.1) * (d - 0.1) / 0.01;
+  }
+  EXPECT_NEAR(emptied_costs[1], expected, 1e-9);
+  EXPECT_GT(emptied_costs[1], 3.0);
 }
 
 TEST(HypothesisScorer, WithoutNoiseTermsTheTransitionIsEquationSevenAsPrinted) {

@@ -285,6 +285,54 @@ TEST(PersonFusion, SensorFramesOfAGroupAreSpreadBySensorIndex) {
   EXPECT_EQ(frames[2].users.size(), 2u);
 }
 
+TEST(PersonFusion, ASkeletonWithoutPixelsInItsMaskFusesAsIfThatSensorHadNoMask) {
+  // From frame 30 on, sensor 1's user keeps its skeleton but its mask has no pixel (a user
+  // map that lost the user, or labels the person otherwise): fused exactly as with that mask
+  // absent, frame by frame, and counted. With the true mask the output differs (the mask
+  // matters, so the equality says something).
+  PersonFusion emptied(fullMirror());
+  PersonFusion absent(fullMirror());
+  PersonFusion masked(fullMirror());
+  SyntheticScene scene;
+  int differing = 0;
+  int compared = 0;
+  for (int f = 0; f < 90; ++f) {
+    const SyntheticFrame frame = scene.nextFrame();
+    const std::vector<SensorFrame> full = framesOf(frame.inputs, 1);
+    std::vector<SensorFrame> without_pixels = full;
+    std::vector<SensorFrame> without_mask = full;
+    if (f >= 30) {
+      ASSERT_EQ(without_pixels[1].users.size(), 1u);
+      BinaryMask& mask = without_pixels[1].users[0].mask;
+      mask = BinaryMask(mask.width, mask.height);
+      without_mask[1].users[0].mask = BinaryMask();
+    }
+    const std::vector<PersonEstimate> a = emptied.process(frame.stamp, without_pixels);
+    const std::vector<PersonEstimate> b = absent.process(frame.stamp, without_mask);
+    const std::vector<PersonEstimate> c = masked.process(frame.stamp, full);
+    ASSERT_EQ(a.size(), b.size()) << "frame " << f;
+    ASSERT_EQ(a.size(), c.size()) << "frame " << f;
+    if (a.empty()) continue;
+    ASSERT_EQ(a[0].output.valid, b[0].output.valid) << "frame " << f;
+    for (int j = 0; j < kJointCount; ++j) {
+      EXPECT_EQ(a[0].output.skeleton.positions[j], b[0].output.skeleton.positions[j]) << "frame " << f;
+      EXPECT_EQ(a[0].output.skeleton.confidences[j], b[0].output.skeleton.confidences[j]) << "frame " << f;
+      EXPECT_EQ(a[0].output.smoothed.positions[j], b[0].output.smoothed.positions[j]) << "frame " << f;
+    }
+    if (f >= 30) {
+      ++compared;
+      bool same = true;
+      for (int j = 0; j < kJointCount; ++j) same &= a[0].output.skeleton.positions[j] == c[0].output.skeleton.positions[j];
+      differing += same ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(compared, 60);
+  EXPECT_GT(differing, 0);
+  EXPECT_EQ(emptied.engineStats().input.empty_masks, 60);
+  EXPECT_EQ(absent.engineStats().input.empty_masks, 0);
+  EXPECT_EQ(emptied.engineStats().input.rejected_masks, 0);
+}
+
 TEST(PersonFusion, SensorsWithoutMasksOrIntrinsicsStartAndKeepTracks) {
   // Every sensor gives skeletons alone and no camera_info (a Kinect under its own tracker): no
   // field of view to say which sensors should see a place, so those with someone there count.

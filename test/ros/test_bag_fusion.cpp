@@ -288,7 +288,7 @@ TEST(BagFusion, AMixedRigFusesItsSensorsWithoutMasksFromTheirSkeletonsAlone) {
   EXPECT_EQ(mixed.captures, full.captures);
   EXPECT_EQ(mixed.groups, full.groups);
   EXPECT_EQ(mixed.fused, full.fused);
-  EXPECT_EQ(mixed.unmasked_skeletons, 0);  // no mask expected: nothing to report
+  EXPECT_EQ(mixed.unlabelled_users + mixed.users_without_pixels, 0);  // no mask expected: nothing to report
 
   // Every mask ignored: the fusion runs on the skeletons, the Kalman filter and the dynamic
   // model alone; still fused at every instant, and still better than the Kalman filter alone.
@@ -320,4 +320,98 @@ TEST(BagFusion, AMixedRigFusesItsSensorsWithoutMasksFromTheirSkeletonsAlone) {
 
   options.sensors_without_masks = {"xtion9"};
   EXPECT_THROW(sf::fuseBag(options), std::invalid_argument);
+}
+
+namespace {
+
+// The simulated bag with xtion2's user masks changed in every capture: `relabel` 0 clears
+// every pixel (a user map that lost the person), else the person's pixels carry that label
+// instead of the skeleton's user_id. Returns how many of xtion2's skeletons are left without
+// a pixel of their user_id.
+long writeBagWithoutXtion2Pixels(const std::string& path, uint8_t relabel) {
+  rosbag::Bag input(simulatedBag(), rosbag::bagmode::Read);
+  rosbag::Bag output(path, rosbag::bagmode::Write);
+  long skeletons = 0;
+  for (const rosbag::MessageInstance& message : rosbag::View(input)) {
+    const std::string& topic = message.getTopic();
+    if (auto image = message.instantiate<sensor_msgs::Image>()) {
+      sensor_msgs::Image changed = *image;
+      if (topic == "/xtion2/user_mask") {
+        for (uint8_t& label : changed.data) label = label != 0 ? relabel : 0;
+      }
+      output.write(topic, message.getTime(), changed);
+    } else if (auto array = message.instantiate<sf::SkeletonArray>()) {
+      if (topic == "/xtion2/skeletons") {
+        for (const auto& skeleton : array->skeletons) skeletons += skeleton.user_id != relabel;
+      }
+      output.write(topic, message.getTime(), *array);
+    } else if (auto info = message.instantiate<sensor_msgs::CameraInfo>()) {
+      output.write(topic, message.getTime(), *info);
+    } else if (auto tf = message.instantiate<tf2_msgs::TFMessage>()) {
+      output.write(topic, message.getTime(), *tf, sf::latchedTfStaticHeader());
+    }
+  }
+  return skeletons;
+}
+
+}  // namespace
+
+TEST(BagFusion, SkeletonsWithoutPixelsInTheirMaskAreCountedAndFusedAsWithoutTheMask) {
+  // xtion2's masks emptied (or its person's pixels under label 7): each of its skeletons is
+  // counted, the first named, and fused without that mask: as accurate as with xtion2's masks
+  // ignored altogether (--without-masks xtion2), never scored against an empty outline.
+  const std::string emptied_input = testing::TempDir() + "bag_fusion_emptied_input.bag";
+  const std::string relabelled_input = testing::TempDir() + "bag_fusion_relabelled_input.bag";
+  const long emptied_skeletons = writeBagWithoutXtion2Pixels(emptied_input, 0);
+  const long relabelled_skeletons = writeBagWithoutXtion2Pixels(relabelled_input, 7);
+  ASSERT_GT(emptied_skeletons, 150);
+  EXPECT_EQ(relabelled_skeletons, emptied_skeletons);
+
+  sf::BagFusionOptions options = fusionOptions(testing::TempDir() + "bag_fusion_emptied.bag");
+  options.input = emptied_input;
+  const sf::BagFusionSummary emptied = sf::fuseBag(options);
+  EXPECT_EQ(emptied.users_without_pixels, emptied_skeletons);
+  EXPECT_EQ(emptied.unlabelled_users, 0);
+  EXPECT_EQ(emptied.first_user_without_pixels.rfind("xtion2 at ", 0), 0u) << emptied.first_user_without_pixels;
+  EXPECT_NE(emptied.first_user_without_pixels.find(
+                "user_id 1 has no pixel in the user mask (labels with pixels: none): fused without its mask"),
+            std::string::npos)
+      << emptied.first_user_without_pixels;
+
+  options.output = testing::TempDir() + "bag_fusion_relabelled.bag";
+  options.input = relabelled_input;
+  const sf::BagFusionSummary relabelled = sf::fuseBag(options);
+  EXPECT_EQ(relabelled.users_without_pixels, relabelled_skeletons);
+  EXPECT_NE(relabelled.first_user_without_pixels.find("(labels with pixels: 7)"), std::string::npos)
+      << relabelled.first_user_without_pixels;
+  EXPECT_EQ(relabelled.tracking.started, 1);  // label 7's pixels start no track of their own
+
+  options.output = testing::TempDir() + "bag_fusion_xtion2_maskless.bag";
+  options.input = simulatedBag();
+  options.sensors_without_masks = {"xtion2"};
+  const sf::BagFusionSummary maskless = sf::fuseBag(options);
+  EXPECT_EQ(maskless.users_without_pixels, 0);
+  options.output = testing::TempDir() + "bag_fusion_every_mask.bag";
+  options.sensors_without_masks.clear();
+  const sf::BagFusionSummary full = sf::fuseBag(options);
+  EXPECT_EQ(full.users_without_pixels, 0);
+  EXPECT_EQ(emptied.fused, full.fused);
+  EXPECT_EQ(maskless.fused, full.fused);
+
+  auto error_of = [](const std::string& path) {
+    auto topics = skeletonTopics(path);
+    const std::deque<sf::SkeletonArray::ConstPtr> truth(topics["/mocap/skeletons"].begin(),
+                                                        topics["/mocap/skeletons"].end());
+    return sf::test::errorAgainstTruth(topics["/fusion/skeletons"], truth);
+  };
+  const auto emptied_error = error_of(testing::TempDir() + "bag_fusion_emptied.bag");
+  const auto relabelled_error = error_of(testing::TempDir() + "bag_fusion_relabelled.bag");
+  const auto maskless_error = error_of(testing::TempDir() + "bag_fusion_xtion2_maskless.bag");
+  const auto full_error = error_of(testing::TempDir() + "bag_fusion_every_mask.bag");
+  std::printf("xtion2's masks emptied %.2f mm, relabelled %.2f mm, ignored %.2f mm; every mask %.2f mm\n",
+              1e3 * emptied_error.mean, 1e3 * relabelled_error.mean, 1e3 * maskless_error.mean,
+              1e3 * full_error.mean);
+  ASSERT_GT(emptied_error.joints, 15 * 150);
+  EXPECT_LE(emptied_error.mean, maskless_error.mean + 0.002);
+  EXPECT_LE(relabelled_error.mean, maskless_error.mean + 0.002);
 }

@@ -277,9 +277,27 @@ TEST(Conversions, EveryUserOfACaptureHasItsOwnPixels) {
   EXPECT_EQ(problems.unlabelled_users, (std::vector<int>{300}));
   EXPECT_EQ(problems.repeated_users, (std::vector<int>{1}));
   EXPECT_EQ(problems.users_without_pixels, (std::vector<int>{4}));
-  const std::string text = sf::describeUnmaskedSkeletons(problems);
-  EXPECT_NE(text.find("user_id 300 is above the mask's 8-bit labels"), std::string::npos) << text;
-  EXPECT_NE(text.find("user_id 4 has no pixel in the user mask"), std::string::npos) << text;
+  EXPECT_EQ(problems.labels_with_pixels, (std::vector<int>{1, 2, 3}));
+  // Each message names the value and the bound, or the labels the mask does have.
+  const std::string unlabelled = sf::describeUnlabelledUsers(problems);
+  EXPECT_EQ(unlabelled, "user_id 300 is above 255, the largest label of a mono8 user mask (user "
+                        "labels 1..255): refused as a mask label, fused without a mask");
+  const std::string without_pixels = sf::describeUsersWithoutPixels(problems);
+  EXPECT_EQ(without_pixels, "user_id 4 has no pixel in the user mask (labels with pixels: 1, 2, 3): "
+                            "fused without its mask (no observation term from this sensor)");
+
+  // user_id 0 is the background; a mask of zeros has no labels at all.
+  c.mask.data.assign(8, 0);
+  c.skeletons.skeletons.resize(1);
+  other.user_id = 0;
+  c.skeletons.skeletons.push_back(other);
+  sf::sensorFrameFromMessages(c.skeletons, &c.mask, &c.info, Eigen::Isometry3d::Identity(), 10.0, &problems);
+  EXPECT_EQ(problems.unlabelled_users, (std::vector<int>{0}));
+  EXPECT_EQ(problems.users_without_pixels, (std::vector<int>{1}));
+  EXPECT_NE(sf::describeUnlabelledUsers(problems).find("user_id 0 is the background label of the user mask (user labels 1..255)"),
+            std::string::npos) << sf::describeUnlabelledUsers(problems);
+  EXPECT_NE(sf::describeUsersWithoutPixels(problems).find("user_id 1 has no pixel in the user mask (labels with pixels: none)"),
+            std::string::npos) << sf::describeUsersWithoutPixels(problems);
 }
 
 TEST(Conversions, ASensorWithoutMasksGivesItsSkeletonsAndItsPoseOnly) {
@@ -301,7 +319,7 @@ TEST(Conversions, ASensorWithoutMasksGivesItsSkeletonsAndItsPoseOnly) {
     EXPECT_TRUE(user.has_skeleton);
     EXPECT_TRUE(user.mask.empty());
   }
-  EXPECT_EQ(problems.unmaskedSkeletons(), 0);
+  EXPECT_TRUE(problems.unlabelled_users.empty() && problems.users_without_pixels.empty());
   EXPECT_TRUE(problems.refused_mask.empty());
   EXPECT_EQ(frame.camera.intrinsics().width, 0);
   EXPECT_NEAR((frame.camera.position() - Eigen::Vector3d(1.0, 2.0, 3.0)).norm(), 0.0, 1e-12);

@@ -1,7 +1,9 @@
 // The first stage of the fusion: one frame's sensor inputs checked and cleaned, each problem
 // named in a warning and counted, nothing thrown. A skeleton's non-finite joints become
 // invalid, confidences outside 0..1 are clamped, a skeleton whose torso is behind its own
-// camera is dropped; a mask is used only with a valid camera of the same size.
+// camera is dropped; a mask is used only with a valid camera of the same size, and only when
+// it holds a pixel of the person (a skeleton whose user has no pixel is fused as from a
+// sensor without a mask: no observation term for that sensor and person).
 #pragma once
 
 #include <string>
@@ -23,6 +25,7 @@ struct InputCounts {
   long clamped_confidences = 0;  // confidences outside 0..1
   long rejected_masks = 0;       // masks whose size does not match the camera, or bad cameras
   long rejected_skeletons = 0;   // skeletons behind their own camera
+  long empty_masks = 0;          // skeletons whose mask has no pixel: fused without the mask
 };
 
 class InputCleaner {

@@ -15,7 +15,9 @@
 
 namespace skeleton_fusion::core {
 
-// m; farther from every sensor than this, a joint cannot be a person's in the room.
+// m; farther from its sensor than this, a joint cannot be a person's in the room: an Xtion's
+// or a Kinect's depth reaches 4 to 5 m, so this is twice the farthest range of those sensors
+// (~max_joint_distance of the nodelet, --max-joint-distance of fuse_bag).
 constexpr double kDefaultMaxJointDistance = 10.0;
 
 struct FarJoint {
@@ -27,6 +29,11 @@ struct FarJoint {
 // sensor is removed (confidence 0, position zero); those that carried a confidence are
 // returned. Positions that are not finite are left as they are, for the engine, which ignores
 // and counts them. max_distance must be positive.
+// The joint is refused, not its skeleton: the fusion weighs and gates every joint on its own
+// (a Kalman filter per joint, per-joint confidences), so a skeleton's other joints are used as
+// if the sensor had not tracked that one, and a skeleton left with no joint is no skeleton.
+// Refusing the whole skeleton would throw away joints no check finds wrong, for a fault one
+// joint's value shows (and the joints that are wrong but near stay the gate's to reject).
 std::vector<FarJoint> refuseFarJoints(Skeleton* sensor_frame_skeleton, double max_distance);
 
 // The last check of a fused skeleton (world frame): each valid joint that is farther than

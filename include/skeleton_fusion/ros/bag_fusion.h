@@ -49,11 +49,13 @@ struct BagFusionSummary {
   long far_joints = 0;       // joints refused: farther than max_joint_distance from their sensor
   long refused_masks = 0;    // masks left out: not camera_info's aspect ratio
   long withheld_joints = 0;  // fused joints withheld by the last check (none, unless a bug)
-  long unmasked_skeletons = 0;  // skeletons fused without a mask: user_id 0 or over 255, or
-                                // without a pixel in the user map
+  long unlabelled_users = 0;      // skeletons fused without a mask: user_id 0 or over 255
+  long users_without_pixels = 0;  // skeletons fused without a mask: no pixel of their user_id
+                                  // in the user map (no observation term from that sensor)
   std::string first_far_joint;     // the first of each, naming the sensor, stamp and value
   std::string first_refused_mask;
-  std::string first_unmasked_skeleton;
+  std::string first_unlabelled_user;
+  std::string first_user_without_pixels;
   core::TrackingStats tracking;    // of the main method: tracks started and ended
   long groups = 0;
   long fused = 0;            // groups with a fused skeleton for the main method (the others

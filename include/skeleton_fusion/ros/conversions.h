@@ -55,11 +55,11 @@ struct CaptureProblems {
   std::vector<int> unlabelled_users;       // skeletons' user_ids no mask label can carry (0, > 255)
   std::vector<int> repeated_users;         // user_ids of skeletons dropped as repeats
   std::vector<int> users_without_pixels;   // skeletons' user_ids without a pixel in the mask
-  // Skeletons fused without a mask: unlabelled or without pixels.
-  long unmaskedSkeletons() const {
-    return static_cast<long>(unlabelled_users.size() + users_without_pixels.size());
-  }
+  std::vector<int> labels_with_pixels;     // the mask's labels that have pixels, ascending
 };
+
+// The largest user label of a mono8 user mask (0 is the background).
+constexpr int kLargestMaskLabel = 255;
 
 // One sensor's capture (its three messages of one stamp, or its skeletons alone) as the fusion core takes it: every
 // skeleton moved to the world frame, each user's pixels of the user map as its mask (a label
@@ -68,8 +68,13 @@ struct CaptureProblems {
 // than max_joint_distance from the sensor are removed (core/input_plausibility.h); a mask
 // whose aspect ratio is not camera_info's (see maskCameraMismatch) is left out, the camera
 // keeping camera_info's size; a skeleton whose user_id is 0 or above the mask's 8-bit labels
-// is kept without a mask; of two skeletons with one user_id the first is kept; all are told in
-// `problems` when given. A sensor without masks gives user_mask nullptr (its skeletons are
+// is refused as a label of the mask and kept without a mask, and so is a skeleton whose
+// user_id has no pixel in the mask (core::SensorUser::mask empty: the fusion leaves that
+// sensor out of this person's observation term, as a sensor without masks); of two skeletons
+// with one user_id the first is kept; all are told in `problems` when given. Why the
+// skeletons are kept: their joints do not depend on the label (the driver's external
+// skeletons give user_id 0 on purpose when no user of the depth mask is under them), and
+// without a mask they cost the other sensors nothing. A sensor without masks gives user_mask nullptr (its skeletons are
 // fused without the observation term; any user_id will do) and camera_info nullptr or its
 // camera_info (nullptr: the camera has the pose only, intrinsics of zeros). Throws
 // std::invalid_argument naming the bad message and its values when camera_info is unusable,
@@ -81,9 +86,12 @@ core::SensorFrame sensorFrameFromMessages(const SkeletonArray& skeletons,
                                           double max_joint_distance,
                                           CaptureProblems* problems = nullptr);
 
-// "user_id 256 is above the mask's 8-bit labels; user_id 3 has no pixel in the user mask", or
-// empty when every skeleton of the capture has its mask.
-std::string describeUnmaskedSkeletons(const CaptureProblems& problems);
+// "user_id 256 is above 255, the largest label of a mono8 user mask: refused as a mask label,
+// fused without a mask", or empty when every user_id of the capture can be a label.
+std::string describeUnlabelledUsers(const CaptureProblems& problems);
+// "user_id 3 has no pixel in the user mask (labels with pixels: 1, 2): fused without its mask
+// (no observation term from this sensor)", or empty when every labelled skeleton has pixels.
+std::string describeUsersWithoutPixels(const CaptureProblems& problems);
 
 // Empty when a mask of mask_width x mask_height can be camera_info's image scaled alike in
 // both directions (within a pixel: 320x240 -> 160x120, 640x480 -> 213x160), else why not,

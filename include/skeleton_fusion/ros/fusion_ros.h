@@ -103,7 +103,8 @@ class FusionRos {
     double last_stamp = 0.0;     // ROS time of the newest capture, 0 before any
     long far_joints = 0;         // joints refused: farther than max_joint_distance
     long refused_masks = 0;      // masks left out: not camera_info's aspect ratio
-    long unmasked_skeletons = 0;  // skeletons without a mask: user_id 0, over 255, or no pixel
+    long unlabelled_users = 0;      // skeletons whose user_id no mask label can carry (0, > 255)
+    long users_without_pixels = 0;  // skeletons whose user_id has no pixel in the mask
     bool masks_expected = true;   // false: listed in ~sensors_without_masks
     bool masks_seen = false;      // a user_mask has come: captures are paired from then on
     long skeletons_only = 0;      // captures fused from the skeletons alone
