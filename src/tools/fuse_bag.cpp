@@ -80,11 +80,12 @@ int main(int argc, char** argv) {
                  "fuse_bag: %s: %zu sensors, %ld captures, %ld groups, %ld fused skeletons; "
                  "%ld unpaired messages, %ld captures without transform, %ld refused, "
                  "%ld joints farther than %g m refused, %ld masks of another aspect ratio left "
-                 "out; %.1f s of bag in %.2f s (%.0fx real time)\n",
+                 "out, %ld skeletons fused without their mask (user_id not a label, or no "
+                 "pixel); %.1f s of bag in %.2f s (%.0fx real time)\n",
                  options.output.c_str(), summary.sensors.size(), summary.captures, summary.groups,
                  summary.fused, summary.unpaired, summary.no_transform, summary.bad_captures,
                  summary.far_joints, options.max_joint_distance, summary.refused_masks,
-                 summary.bag_seconds, seconds, summary.bag_seconds / std::max(1e-9, seconds));
+                 summary.unlabelled_users + summary.users_without_pixels, summary.bag_seconds, seconds, summary.bag_seconds / std::max(1e-9, seconds));
     if (!summary.sensors_without_masks.empty()) {
       std::string names;
       for (const std::string& name : summary.sensors_without_masks) names += (names.empty() ? "" : ", ") + name;

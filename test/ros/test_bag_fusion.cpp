@@ -411,7 +411,10 @@ TEST(BagFusion, SkeletonsWithoutPixelsInTheirMaskAreCountedAndFusedAsWithoutTheM
   std::printf("xtion2's masks emptied %.2f mm, relabelled %.2f mm, ignored %.2f mm; every mask %.2f mm\n",
               1e3 * emptied_error.mean, 1e3 * relabelled_error.mean, 1e3 * maskless_error.mean,
               1e3 * full_error.mean);
+  // Measured: 29.56 mm emptied, relabelled and ignored alike (the same fusion), 26.57 mm with
+  // every mask; within 0.5 mm of the mask-less figure, and the masks still help.
   ASSERT_GT(emptied_error.joints, 15 * 150);
-  EXPECT_LE(emptied_error.mean, maskless_error.mean + 0.002);
-  EXPECT_LE(relabelled_error.mean, maskless_error.mean + 0.002);
+  EXPECT_LE(emptied_error.mean, maskless_error.mean + 0.0005);
+  EXPECT_LE(relabelled_error.mean, maskless_error.mean + 0.0005);
+  EXPECT_LT(full_error.mean, emptied_error.mean);
 }
