@@ -107,6 +107,15 @@ TEST(HypothesisScorer, AMaskWithoutPixelsScoresAsNoMaskAtAll) {
   }
   EXPECT_NEAR(emptied_costs[1], expected, 1e-9);
   EXPECT_GT(emptied_costs[1], 3.0);
+  // Scored against it anyway (as before the cleaner left such masks out), eq. 5's D has no
+  // denominator and sensorCost counts the NaN as 0: the same costs, for a wasted rendering.
+  emptied_sensors[1].mask_usable = true;
+  HypothesisScorer against_nothing(observation, DynamicModel(), true, 160);
+  against_nothing.prepareViews(emptied, emptied_sensors);
+  EXPECT_EQ(against_nothing.viewCount(), 3);
+  std::vector<double> against_nothing_costs;
+  against_nothing.observationCosts(hypotheses, nullptr, &against_nothing_costs);
+  EXPECT_EQ(against_nothing_costs, absent_costs);
 }
 
 TEST(HypothesisScorer, WithoutNoiseTermsTheTransitionIsEquationSevenAsPrinted) {
