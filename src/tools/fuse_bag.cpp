@@ -80,11 +80,12 @@ int main(int argc, char** argv) {
                  "fuse_bag: %s: %zu sensors, %ld captures, %ld groups, %ld fused skeletons; "
                  "%ld unpaired messages, %ld captures without transform, %ld refused, "
                  "%ld joints farther than %g m refused, %ld masks of another aspect ratio left "
-                 "out; %.1f s of bag in %.2f s (%.0fx real time)\n",
+                 "out, %ld skeletons fused without their mask (user_id not a label, or no "
+                 "pixel); %.1f s of bag in %.2f s (%.0fx real time)\n",
                  options.output.c_str(), summary.sensors.size(), summary.captures, summary.groups,
                  summary.fused, summary.unpaired, summary.no_transform, summary.bad_captures,
                  summary.far_joints, options.max_joint_distance, summary.refused_masks,
-                 summary.bag_seconds, seconds, summary.bag_seconds / std::max(1e-9, seconds));
+                 summary.unlabelled_users + summary.users_without_pixels, summary.bag_seconds, seconds, summary.bag_seconds / std::max(1e-9, seconds));
     if (!summary.sensors_without_masks.empty()) {
       std::string names;
       for (const std::string& name : summary.sensors_without_masks) names += (names.empty() ? "" : ", ") + name;
@@ -97,9 +98,15 @@ int main(int argc, char** argv) {
     if (!summary.first_refused_mask.empty()) {
       std::fprintf(stderr, "fuse_bag: first mask left out: %s\n", summary.first_refused_mask.c_str());
     }
-    if (!summary.first_unmasked_skeleton.empty()) {
-      std::fprintf(stderr, "fuse_bag: %ld skeletons fused without a mask; the first: %s\n",
-                   summary.unmasked_skeletons, summary.first_unmasked_skeleton.c_str());
+    if (!summary.first_unlabelled_user.empty()) {
+      std::fprintf(stderr, "fuse_bag: %ld skeletons with a user_id no mask label can carry, fused "
+                   "without a mask; the first: %s\n",
+                   summary.unlabelled_users, summary.first_unlabelled_user.c_str());
+    }
+    if (!summary.first_user_without_pixels.empty()) {
+      std::fprintf(stderr, "fuse_bag: %ld skeletons without a pixel in their user mask, fused "
+                   "without it; the first: %s\n",
+                   summary.users_without_pixels, summary.first_user_without_pixels.c_str());
     }
     std::fprintf(stderr,
                  "fuse_bag: %ld tracks started, %ld ended; %ld sensor skeletons associated, %ld "
