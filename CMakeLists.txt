@@ -82,10 +82,11 @@ target_link_libraries(skeleton_fusion_core ${OpenCV_LIBS})
 
 # --- The fusion's parameters from a YAML file (fuse_bag, fusion_demo): ROS-free, yaml-cpp. ---
 add_library(skeleton_fusion_params_file src/config/fusion_params_file.cpp)
-target_link_libraries(skeleton_fusion_params_file skeleton_fusion_core ${YAML_CPP_LIBRARIES})
+target_link_libraries(skeleton_fusion_params_file skeleton_fusion_joint_map_file skeleton_fusion_core
+  ${YAML_CPP_LIBRARIES})
 
 # --- Joint maps from YAML (config/joint_map_*.yaml, the BVH maps): ROS-free, yaml-cpp. -------
-add_library(skeleton_fusion_joint_map_file src/config/joint_map_file.cpp)
+add_library(skeleton_fusion_joint_map_file src/config/joint_map_file.cpp src/config/yaml_checks.cpp)
 target_link_libraries(skeleton_fusion_joint_map_file skeleton_fusion_core ${YAML_CPP_LIBRARIES})
 
 # --- Importing tabular recordings (import_skeletons): ROS-free, yaml-cpp. ---------------------

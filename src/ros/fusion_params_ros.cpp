@@ -11,7 +11,13 @@ namespace skeleton_fusion {
 core::FusionParams loadFusionParams(const ros::NodeHandle& pnh) {
   core::FusionParams params;
   for (const core::FusionNumberKey& key : core::fusionNumberKeys()) {
-    if (pnh.hasParam(key.key)) core::setFusionNumber(key, numberParam(pnh, key.key, 0.0), &params);
+    if (!pnh.hasParam(key.key)) continue;
+    const double value = numberParam(pnh, key.key, 0.0);  // names the parameter itself
+    try {
+      core::setFusionNumber(key, value, &params);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("parameter " + pnh.resolveName(key.key) + ": " + error.what());
+    }
   }
   if (pnh.hasParam("method")) core::setFusionMethod(stringParam(pnh, "method", ""), &params);
   if (pnh.hasParam("kalman_hypothesis")) {
@@ -20,7 +26,8 @@ core::FusionParams loadFusionParams(const ros::NodeHandle& pnh) {
   if (pnh.hasParam("joint_speed_sigmas")) {
     std::vector<double> sigmas;
     if (!pnh.getParam("joint_speed_sigmas", sigmas)) {
-      throw std::invalid_argument("joint_speed_sigmas must be a list of 15 numbers");
+      throw std::invalid_argument("parameter " + pnh.resolveName("joint_speed_sigmas") +
+                                  " must be a list of 15 numbers (m/s)");
     }
     core::setJointSpeedSigmas(sigmas, &params);
   }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "skeleton_fusion/core/debug_overlay.h"
+#include "skeleton_fusion/core/fusion_param_keys.h"
 #include "skeleton_fusion/core/joint_frames.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/fusion_params_ros.h"
@@ -293,17 +294,20 @@ void FusionRos::onReconfigure(FusionConfig& config, uint32_t /*level*/) {
   std::lock_guard<std::mutex> lock(mutex_);
   core::FusionParams params = requested_params_;
   try {
-    params.method = core::parseFusionMethod(config.method);
-    params.observation.mu = config.mu;
-    params.observation.sigma = config.sigma;
-    params.sigma_scale = config.sigma_scale;
-    params.kalman.gate = config.gate;
-    params.lag = config.lag;
-    const std::string error = params.validationError();
-    if (!error.empty()) throw std::invalid_argument(error);
+    // The same checks as the parameter server's and the YAML file's (core/fusion_param_keys.h).
+    core::setFusionMethod(config.method, &params);
+    core::setFusionNumber(core::fusionNumberKey("mu"), config.mu, &params);
+    core::setFusionNumber(core::fusionNumberKey("sigma"), config.sigma, &params);
+    core::setFusionNumber(core::fusionNumberKey("sigma_scale"), config.sigma_scale, &params);
+    core::setFusionNumber(core::fusionNumberKey("kalman/gate"), config.gate, &params);
+    core::setFusionNumber(core::fusionNumberKey("lag"), config.lag, &params);
+    core::validateFusionParams(params);
   } catch (const std::invalid_argument& error) {
-    ROS_ERROR_NAMED(name_, "%s: reconfigure refused (%s); the parameters stay as they were",
-                    name_.c_str(), error.what());
+    ROS_ERROR_NAMED(name_, "%s: reconfigure refused: %s; the previous values are kept (method %s, "
+                    "mu %g, sigma %g, sigma_scale %g, gate %g, lag %d)", name_.c_str(), error.what(),
+                    core::fusionMethodName(requested_params_.method).c_str(),
+                    requested_params_.observation.mu, requested_params_.observation.sigma,
+                    requested_params_.sigma_scale, requested_params_.kalman.gate, requested_params_.lag);
     config = configOf(requested_params_);  // what the server shows and stores
     return;
   }

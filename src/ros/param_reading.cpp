@@ -16,6 +16,21 @@ std::string fullName(const ros::NodeHandle& pnh, const std::string& key) {
   return pnh.resolveName(key);
 }
 
+// What a parameter is on the server, as its refusal names it: "a string ('abc')", "a list".
+std::string typeFound(const ros::NodeHandle& pnh, const std::string& key) {
+  XmlRpc::XmlRpcValue value;
+  if (!pnh.getParam(key, value)) return "unreadable";
+  switch (value.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean: return std::string("a boolean (") + (bool(value) ? "true" : "false") + ")";
+    case XmlRpc::XmlRpcValue::TypeInt: return "an integer (" + std::to_string(int(value)) + ")";
+    case XmlRpc::XmlRpcValue::TypeDouble: return "a number (" + std::to_string(double(value)) + ")";
+    case XmlRpc::XmlRpcValue::TypeString: return "a string ('" + std::string(value) + "')";
+    case XmlRpc::XmlRpcValue::TypeArray: return "a list of " + std::to_string(value.size());
+    case XmlRpc::XmlRpcValue::TypeStruct: return "a map (a namespace of parameters)";
+    default: return "of another type";
+  }
+}
+
 }  // namespace
 
 double numberParam(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
@@ -23,7 +38,8 @@ double numberParam(const ros::NodeHandle& pnh, const std::string& key, double fa
   double value = fallback;
   if (!pnh.hasParam(key)) return value;
   if (!pnh.getParam(key, value)) {
-    throw std::invalid_argument("parameter " + fullName(pnh, key) + " must be a number");
+    throw std::invalid_argument("parameter " + fullName(pnh, key) + " must be a number; it is " +
+                                typeFound(pnh, key));
   }
   if (!std::isfinite(value)) {
     std::ostringstream message;
@@ -48,7 +64,8 @@ std::string stringParam(const ros::NodeHandle& pnh, const std::string& key,
                         const std::string& fallback) {
   std::string value = fallback;
   if (pnh.hasParam(key) && !pnh.getParam(key, value)) {
-    throw std::invalid_argument("parameter " + fullName(pnh, key) + " must be a string");
+    throw std::invalid_argument("parameter " + fullName(pnh, key) + " must be a string; it is " +
+                                typeFound(pnh, key));
   }
   return value;
 }
@@ -60,13 +77,14 @@ std::vector<std::string> stringListParam(const ros::NodeHandle& pnh, const std::
   pnh.getParam(key, list);
   if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
     throw std::invalid_argument("parameter " + fullName(pnh, key) +
-                                " must be a list of strings, e.g. [xtion1, xtion2]");
+                                " must be a list of strings, e.g. [xtion1, xtion2]; it is " +
+                                typeFound(pnh, key));
   }
   std::vector<std::string> values;
   for (int k = 0; k < list.size(); ++k) {
     if (list[k].getType() != XmlRpc::XmlRpcValue::TypeString) {
       throw std::invalid_argument("parameter " + fullName(pnh, key) + ": item " +
-                                  std::to_string(k + 1) + " is not a string");
+                                  std::to_string(k + 1) + " is not a string (" + list[k].toXml() + ")");
     }
     values.push_back(static_cast<std::string>(list[k]));
   }

@@ -59,7 +59,20 @@ TEST(FusionParamsFile, ShippedFileLoadsItsValues) {
 }
 
 TEST(FusionParamsFile, RefusalsNameTheKeyTheValueAndTheLine) {
-  EXPECT_NE(refusal("mu: -0.5\n").find("mu -0.5"), std::string::npos) << refusal("mu: -0.5\n");
+  EXPECT_NE(refusal("mu: -0.5\n").find("mu is -0.5; it must be 0 <= value <= 1 (line 1)"),
+            std::string::npos) << refusal("mu: -0.5\n");
+  EXPECT_NE(refusal("sigma: 0\n").find("sigma is 0; it must be 0 < value <= 10 (line 1)"),
+            std::string::npos) << refusal("sigma: 0\n");
+  EXPECT_NE(refusal("window: 10\nlag: 10\n").find("lag 10"), std::string::npos);
+  EXPECT_NE(refusal("mu: 0.1\nmu: 0.2\n").find("key 'mu' is given twice (lines 1 and 2)"),
+            std::string::npos) << refusal("mu: 0.1\nmu: 0.2\n");
+  EXPECT_NE(refusal("method: [full]\n").find("method (line 1) must be a string, not a list"),
+            std::string::npos) << refusal("method: [full]\n");
+  EXPECT_NE(refusal("window: ten\n").find("window (line 1) must be an integer, not a string ('ten')"),
+            std::string::npos) << refusal("window: ten\n");
+  EXPECT_NE(refusal("kalman: 3\n").find("kalman (line 1) must be a map"), std::string::npos);
+  EXPECT_NE(refusal("joint_speed_sigmas: [1, x]\n").find("item 2 is a string ('x')"),
+            std::string::npos) << refusal("joint_speed_sigmas: [1, x]\n");
   const std::string big_window = refusal("lag: 2\nwindow: 1e12\n");
   EXPECT_NE(big_window.find("window is 1e+12"), std::string::npos) << big_window;
   EXPECT_NE(big_window.find("line 2"), std::string::npos) << big_window;

@@ -3,13 +3,18 @@
 // react); a nodelet never throws into its manager: it stays inert and publishes an ERROR
 // diagnostic naming the value. Also the parameter readers' own refusals (param_reading.h).
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <vector>
 #include <mutex>
@@ -63,7 +68,13 @@ TEST(BadConfiguration, NodesExitNonZeroNamingTheValue) {
       {"fusion_node", {{"sensors", "xtion1"}}, "must be a list of strings"},
       {"fusion_node", {{"sensors", list({"xtion1", "xtion2", "xtion1"})}}, "xtion1 twice"},
       {"fusion_node", {{"method", 3}}, "must be a string"},
-      {"fusion_node", {{"mu", -0.5}}, "mu -0.5"},
+      {"fusion_node", {{"mu", -0.5}}, "mu is -0.5"},
+      {"fusion_node", {{"mu", "abc"}}, "mu must be a number; it is a string ('abc')"},
+      {"fusion_node", {{"sigma", 0.0}}, "sigma is 0; it must be 0 < value <= 10"},
+      {"fusion_node", {{"window", 1e12}}, "window is 1e+12"},
+      {"fusion_node", {{"sensors", list({"xtion1", ""})}}, "item 2 is empty"},
+      {"fusion_node", {{"max_wait", -1.0}}, "max_wait -1"},
+      {"fusion_node", {{"kalman/gate", std::numeric_limits<double>::infinity()}}, "gate is inf"},
       {"fusion_node", {{"window", 10}, {"lag", 10}}, "lag 10"},
       {"fusion_node", {{"window", 0}}, "window is 0"},
       {"fusion_node", {{"sigma", std::nan("")}}, "sigma is nan"},
@@ -134,6 +145,69 @@ TEST(BadConfiguration, NodeletsStayInertWithAnErrorDiagnostic) {
     EXPECT_NE(message.find(std::string(load[1]).substr(std::string(load[1]).find(":=") + 2)), std::string::npos)
         << load[0] << ": " << message;
   }
+}
+
+// dynamic_reconfigure's values go through the same checks as the parameter server's: a refused
+// value leaves the previous one (the service answers it, the node says so); an accepted one
+// applies.
+TEST(BadConfiguration, ReconfigureRefusesWhatTheParametersWould) {
+  const std::string log = "/tmp/test_bad_configuration_reconfigure_" + std::to_string(getpid()) + ".log";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string command = "exec rosrun skeleton_fusion fusion_node __name:=reconfigured > " + log + " 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ros::NodeHandle nh;
+  const std::string service = "/reconfigured/set_parameters";
+  const bool up = ros::service::waitForService(service, ros::Duration(20.0));
+  const auto set = [&](const char* name, double value, dynamic_reconfigure::Config* answer) {
+    dynamic_reconfigure::Reconfigure call;
+    if (std::string(name) == "lag") {
+      dynamic_reconfigure::IntParameter parameter;
+      parameter.name = name;
+      parameter.value = static_cast<int>(value);
+      call.request.config.ints.push_back(parameter);
+    } else {
+      dynamic_reconfigure::DoubleParameter parameter;
+      parameter.name = name;
+      parameter.value = value;
+      call.request.config.doubles.push_back(parameter);
+    }
+    const bool called = ros::service::call(service, call);
+    *answer = call.response.config;
+    return called;
+  };
+  const auto number = [](const dynamic_reconfigure::Config& config, const std::string& name) {
+    for (const auto& parameter : config.doubles) if (parameter.name == name) return parameter.value;
+    for (const auto& parameter : config.ints) if (parameter.name == name) return double(parameter.value);
+    return -1.0;
+  };
+  dynamic_reconfigure::Config answer;
+  if (up) {
+    EXPECT_TRUE(set("lag", 50, &answer));  // window 10 (config/fusion.yaml's default)
+    EXPECT_EQ(number(answer, "lag"), 5.0) << "lag 50 >= window 10 was taken";
+    EXPECT_TRUE(set("sigma", std::nan(""), &answer));
+    EXPECT_EQ(number(answer, "sigma"), 0.1) << "sigma NaN was taken";
+    EXPECT_TRUE(set("mu", 0.25, &answer));
+    EXPECT_EQ(number(answer, "mu"), 0.25) << "a valid mu was refused";
+    EXPECT_TRUE(set("lag", 7, &answer));
+    EXPECT_EQ(number(answer, "lag"), 7.0) << "a valid lag was refused";
+  }
+  ros::WallDuration(0.5).sleep();  // the log flushed
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream file(log);
+  std::stringstream text;
+  text << file.rdbuf();
+  std::remove(log.c_str());
+  ASSERT_TRUE(up) << service << " never came up:\n" << text.str();
+  EXPECT_NE(text.str().find("reconfigure refused: lag 50 must be in 0..9 (below window 10); the previous "
+                            "values are kept"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("reconfigure refused: sigma is nan; it must be a finite number"),
+            std::string::npos) << text.str();
 }
 
 TEST(ParamReading, RefusalsNameTheParameter) {

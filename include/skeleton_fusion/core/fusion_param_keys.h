@@ -15,11 +15,18 @@ namespace skeleton_fusion::core {
 struct FusionNumberKey {
   const char* key;  // "kalman/gate" for a nested key
   bool integer;
-  double min, max;  // the range a value must lie in, whatever validate() says of the whole
+  // The physical range a value must lie in (README's parameter table states it), whatever
+  // validationError() says of the whole (lag below window).
+  double min, max;
   std::function<void(FusionParams*, double)> set;
+  bool above_min = false;  // the value must be above min, not equal to it
 };
 
 const std::vector<FusionNumberKey>& fusionNumberKeys();
+// The key of that name; throws std::invalid_argument for a name not in the table.
+const FusionNumberKey& fusionNumberKey(const std::string& name);
+// "0 < value <= 10", "1..1000 (an integer)": the range as the messages and the README give it.
+std::string rangeText(const FusionNumberKey& key);
 
 // The string and list keys: method, kalman_hypothesis, joint_speed_sigmas.
 const std::vector<std::string>& fusionOtherKeys();
