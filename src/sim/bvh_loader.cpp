@@ -75,6 +75,16 @@ std::string readWholeFile(const std::string& path, const std::string& what) {
   return text;
 }
 
+// The largest magnitude of an OFFSET or a channel value: a km in mm, or 2,777 turns in degrees.
+// No capture writes more; a bigger number is a damaged file (and would overflow the sums).
+constexpr double kMaxBvhValue = 1e6;
+// s; a Frame Time outside is no capture's (10 kHz .. one frame a minute).
+constexpr double kMinFrameTime = 1e-4, kMaxFrameTime = 60.0;
+// s; a clip of Frames x Frame Time longer than a day is refused.
+constexpr double kMaxClipDuration = 86400.0;
+// A joint has at most three position and three rotation channels.
+constexpr int kMaxJointChannels = 6;
+
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
 bool isLineEnd(char c) { return c == '\n' || c == '\r'; }
 
@@ -108,6 +118,8 @@ class BvhReader {
       : path_(path), next_(text.data()), end_(text.data() + text.size()) {}
 
   int line() const { return line_; }
+  // 1-based column of `token`, a view into the text on the current line.
+  int column(std::string_view token) const { return int(token.data() - line_start_) + 1; }
   [[noreturn]] void fail(const std::string& cause) const { throw BvhError(path_, line_, cause); }
 
   // Skips blanks and line ends; true when nothing but them is left.
@@ -143,9 +155,14 @@ class BvhReader {
   double expectNumber(const std::string& what) {
     const std::string_view next = expectToken(what);
     double value;
-    const std::string problem = numberProblem(next, &value);
-    if (!problem.empty()) fail(what + " " + quoted(next) + " " + problem);
+    std::string problem = numberProblem(next, &value);
+    if (problem.empty() && std::abs(value) > kMaxBvhValue) problem = beyondBound();
+    if (!problem.empty()) fail("column " + std::to_string(column(next)) + ": " + what + " " + quoted(next) + " " + problem);
     return value;
+  }
+
+  static std::string beyondBound() {
+    return "is beyond +-1e6, more than any capture writes (a damaged file?)";
   }
 
   int expectCount(const std::string& what) {
@@ -174,12 +191,14 @@ class BvhReader {
     if (*next_ == '\r' && next_ + 1 != end_ && next_[1] == '\n') ++next_;
     ++next_;
     ++line_;
+    line_start_ = next_;
   }
 
   const std::string& path_;
   const char* next_;
   const char* end_;
   int line_ = 1;
+  const char* line_start_ = next_;
 };
 
 // 0, 1, 2 for X, Y, Z.
@@ -232,12 +251,29 @@ bool channelFromName(std::string_view name, BvhChannel* channel) {
   return false;
 }
 
+// " (Xrotation of joint 'Hips')": what the motion line's value `index` is.
+std::string channelText(const BvhClip& clip, int index) {
+  static const char* const kNames[] = {"Xposition", "Yposition", "Zposition",
+                                       "Xrotation", "Yrotation", "Zrotation"};
+  for (const BvhJoint& joint : clip.joints) {
+    const int k = index - joint.first_channel;
+    if (k >= 0 && k < int(joint.channels.size())) {
+      return std::string(" (") + kNames[int(joint.channels[k])] + " of joint " + quoted(joint.name) + ")";
+    }
+  }
+  return {};
+}
+
 // HIERARCHY .. up to and including the MOTION keyword.
 void readHierarchy(BvhReader& reader, BvhClip& clip) {
   reader.expectKeyword("HIERARCHY");
   std::vector<int> open;  // joints whose '}' is still to come, innermost last
   std::vector<bool> is_end_site;
   const auto openJoint = [&](std::string name, int parent, bool end_site) {
+    if (clip.jointIndex(name) >= 0) {
+      reader.fail("joint " + quoted(name) + " is defined twice: a joint map could not tell them "
+                  "apart; rename one");
+    }
     reader.expectKeyword("{");
     BvhJoint joint;
     joint.name = std::move(name);
@@ -277,6 +313,11 @@ void readHierarchy(BvhReader& reader, BvhClip& clip) {
         reader.fail("second CHANNELS line for joint '" + current_name + "'");
       }
       const int count = reader.expectCount("channel count");
+      if (count > kMaxJointChannels) {
+        reader.fail("channel count " + std::to_string(count) + " of joint '" + current_name +
+                    "' is more than the " + std::to_string(kMaxJointChannels) +
+                    " a joint can have (X/Y/Z position and rotation)");
+      }
       for (int k = 0; k < count; ++k) {
         const std::string_view name = reader.expectToken("a channel name");
         BvhChannel channel;
@@ -298,7 +339,8 @@ void readHierarchy(BvhReader& reader, BvhClip& clip) {
         openJoint(current_name + "/end", current, true);
       }
     } else {
-      reader.fail("unexpected " + quoted(keyword) + " in joint '" + current_name + "'");
+      reader.fail("unexpected " + quoted(keyword) + " in joint '" + current_name + "'" +
+                  (reader.atEnd() ? ", the last word of the file (truncated file?)" : ""));
     }
   }
 }
@@ -309,8 +351,22 @@ void readMotion(BvhReader& reader, BvhClip& clip, size_t text_size) {
   clip.frame_count = reader.expectCount("frame count");
   reader.expectKeyword("Frame");
   reader.expectKeyword("Time:");
-  clip.frame_time = reader.expectNumber("Frame Time");
-  if (clip.frame_time <= 0.0) reader.fail("Frame Time must be positive");
+  const std::string_view frame_time = reader.expectToken("Frame Time");
+  const std::string problem = numberProblem(frame_time, &clip.frame_time);
+  if (!problem.empty()) reader.fail("Frame Time " + quoted(frame_time) + " " + problem);
+  if (!(clip.frame_time > 0.0)) reader.fail("Frame Time " + quoted(frame_time) + " s must be positive");
+  if (clip.frame_time < kMinFrameTime || clip.frame_time > kMaxFrameTime) {
+    reader.fail("Frame Time " + quoted(frame_time) + " s must be at least 0.0001 s (10 kHz) and at "
+                "most 60 s: no capture has such a rate");
+  }
+  if (clip.frame_count == 0) reader.fail("Frames: 0: the file holds no motion");
+  if (clip.frame_count * clip.frame_time > kMaxClipDuration) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "%d frames of %s s last %.0f s; a clip lasts at most %.0f s (a day)",
+                  clip.frame_count, std::string(frame_time).c_str(), clip.frame_count * clip.frame_time,
+                  kMaxClipDuration);
+    reader.fail(text);
+  }
   const std::string_view rest = reader.tokenOnLine();
   if (!rest.empty()) reader.fail("unexpected " + quoted(rest) + " after Frame Time");
 
@@ -326,10 +382,12 @@ void readMotion(BvhReader& reader, BvhClip& clip, size_t text_size) {
     for (std::string_view token = reader.tokenOnLine(); !token.empty();
          token = reader.tokenOnLine()) {
       double value;
-      const std::string problem = numberProblem(token, &value);
+      std::string problem = numberProblem(token, &value);
+      if (problem.empty() && std::abs(value) > kMaxBvhValue) problem = BvhReader::beyondBound();
       if (!problem.empty()) {
-        reader.fail("value " + std::to_string(found + 1) + " " + quoted(token) + " of frame " +
-                    std::to_string(frame) + " " + problem);
+        reader.fail("column " + std::to_string(reader.column(token)) + ": value " +
+                    std::to_string(found + 1) + " " + quoted(token) + " of frame " +
+                    std::to_string(frame) + " " + problem + channelText(clip, found));
       }
       if (found < clip.channel_count) clip.values.push_back(value);
       ++found;

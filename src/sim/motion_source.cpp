@@ -18,6 +18,9 @@ Motion cut(Motion motion, double duration) {
 }
 }  // namespace
 
+// s; a BVH clip longer than this is only simulated with a duration (simulate_rig's bound).
+constexpr double kMaxMotionDuration = 3600.0;
+
 Motion loadMotionSource(const std::string& spec, const MotionSourceOptions& options) {
   if (!(options.rate > 0.0)) {
     throw std::invalid_argument("motion rate " + std::to_string(options.rate) + " Hz must be positive");
@@ -35,7 +38,16 @@ Motion loadMotionSource(const std::string& spec, const MotionSourceOptions& opti
     return makeProceduralMotion(name, procedural);
   }
   Motion motion = loadBvh(spec, options.bvh);
+  if (options.duration <= 0.0 && motion.duration() > kMaxMotionDuration) {
+    throw std::invalid_argument(spec + ": the clip lasts " + std::to_string(long(motion.duration())) +
+                                " s; at most " + std::to_string(long(kMaxMotionDuration)) +
+                                " s are simulated: give a duration (--duration S) to take its beginning");
+  }
   if (options.centre) motion = centredOnOrigin(motion);
+  // Only what is kept is resampled (a frame past the end for the last interpolation).
+  if (options.duration > 0.0 && motion.duration() > options.duration + motion.frame_period) {
+    motion = cut(std::move(motion), options.duration + motion.frame_period);
+  }
   return cut(resampled(motion, options.rate), options.duration);
 }
 

@@ -665,6 +665,32 @@ TEST(BvhErrors, OtherSyntaxErrors) {
               "time.bvh", 18, "positive");
 }
 
+// Numbers no capture writes are refused where they are written, before anything is sized by
+// them (issue 16: a Frame Time of 1e300 ended in vector::reserve, values of 1e300 in a bag).
+TEST(BvhErrors, BoundsOfTheNumbers) {
+  TempDir dir;
+  expectError(loadError(dir.write("slow.bvh", tinyBvhWith("Frame Time: 0.5", "Frame Time: 1e300"))),
+              "slow.bvh", 18, "Frame Time '1e300' s must be at least 0.0001 s (10 kHz) and at most 60 s");
+  expectError(loadError(dir.write("fast.bvh", tinyBvhWith("Frame Time: 0.5", "Frame Time: 1e-9"))),
+              "fast.bvh", 18, "Frame Time '1e-9'");
+  expectError(loadError(dir.write("day.bvh", tinyBvhWith("Frames: 2\nFrame Time: 0.5",
+                                                         "Frames: 2000000\nFrame Time: 0.05"))),
+              "day.bvh", 18, "2000000 frames of 0.05 s last 100000 s; a clip lasts at most 86400 s");
+  expectError(loadError(dir.write("none.bvh", tinyBvhWith("Frames: 2", "Frames: 0"))), "none.bvh",
+              18, "Frames: 0: the file holds no motion");
+  // Line 19 is "10 20 30 90 0 0 90 90 90": the 4th value starts at column 10.
+  expectError(loadError(dir.write("value.bvh", tinyBvhWith("10 20 30 90", "10 20 30 1e300"))),
+              "value.bvh", 19,
+              "column 10: value 4 '1e300' of frame 0 is beyond +-1e6, more than any capture writes "
+              "(a damaged file?) (Zrotation of joint 'pelvis')");
+  expectError(loadError(dir.write("offset.bvh", tinyBvhWith("OFFSET 1 0 0", "OFFSET 1 -2e6 0"))),
+              "offset.bvh", 8, "column 14: OFFSET value '-2e6' is beyond +-1e6");
+  expectError(loadError(dir.write("channels.bvh", tinyBvhWith("CHANNELS 3 Z", "CHANNELS 7 Z"))),
+              "channels.bvh", 9, "channel count 7 of joint 'chest' is more than the 6");
+  expectError(loadError(dir.write("twice.bvh", tinyBvhWith("JOINT chest", "JOINT pelvis"))),
+              "twice.bvh", 6, "joint 'pelvis' is defined twice");
+}
+
 TEST(BvhErrors, JointMapProblemsNameTheMapFileAndLine) {
   TempDir dir;
   const std::string bvh = dir.write("tiny.bvh", kTinyBvh);
