@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "skeleton_fusion/config/yaml_checks.h"
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -10,6 +13,18 @@
 namespace skeleton_fusion::sim {
 
 namespace {
+
+// m; a sensor farther from the world origin is a typo (a unit, an exponent).
+constexpr double kMaxCoordinate = 1000.0;
+// pixels; no depth camera has a wider or taller image (an allocation is sized by it).
+constexpr int kMaxImageSide = 10000;
+// pixels; a focal length above is no lens's at these sizes.
+constexpr double kMaxFocalLength = 1e5;
+// m; no depth sensor reads farther.
+constexpr double kMaxRange = 100.0;
+
+const char* const kSensorKeys[] = {"name", "position", "look_at", "orientation", "intrinsics",
+                                   "resolution", "range", "rate", "masks"};
 
 class RigReader {
  public:
@@ -34,10 +49,44 @@ class RigReader {
     }
   }
 
+  // A number within [low, high].
+  double bounded(const YAML::Node& node, const std::string& where, double low, double high,
+                 const std::string& unit) const {
+    const double value = number(node, where);
+    if (value < low || value > high) {
+      std::ostringstream text;
+      text << value << " " << unit << " is outside " << low << ".." << high << " " << unit
+           << " (line " << node.Mark().line + 1 << ")";
+      fail(where, text.str());
+    }
+    return value;
+  }
+
+  // A whole number of pixels in 1..kMaxImageSide.
+  int pixels(const YAML::Node& node, const std::string& where) const {
+    const double value = number(node, where);
+    if (value != std::floor(value) || value < 1 || value > kMaxImageSide) {
+      std::ostringstream text;
+      text << value << " must be a whole number of pixels in 1.." << kMaxImageSide << " (line "
+           << node.Mark().line + 1 << ")";
+      fail(where, text.str());
+    }
+    return static_cast<int>(value);
+  }
+
+  std::string text(const YAML::Node& node, const std::string& where) const {
+    if (!node.IsScalar()) {
+      fail(where, "must be a string, not " + yamlTypeName(node) + " (line " +
+                      std::to_string(node.Mark().line + 1) + ")");
+    }
+    return node.Scalar();
+  }
+
   Eigen::Vector3d vector3(const YAML::Node& node, const std::string& where) const {
     if (!node.IsSequence() || node.size() != 3) fail(where, "must be a list of 3 numbers [x, y, z]");
-    return {number(node[0], where + "[0]"), number(node[1], where + "[1]"),
-            number(node[2], where + "[2]")};
+    return {bounded(node[0], where + "[0]", -kMaxCoordinate, kMaxCoordinate, "m"),
+            bounded(node[1], where + "[1]", -kMaxCoordinate, kMaxCoordinate, "m"),
+            bounded(node[2], where + "[2]", -kMaxCoordinate, kMaxCoordinate, "m")};
   }
 
   // [x, y, z, w], normalised when within 1 % of unit length.
@@ -56,11 +105,19 @@ class RigReader {
     SensorConfig sensor;
     std::string where = "sensors[" + std::to_string(index) + "]";
     if (!node.IsMap()) fail(where, "must be a map of keys");
-    sensor.name = require(node, "name", where).as<std::string>();
+    sensor.name = text(require(node, "name", where), where + ".name");
     if (sensor.name.empty() || sensor.name.find_first_of("/ ") != std::string::npos) {
       fail(where + ".name", "'" + sensor.name + "' must be a non-empty name without '/' or spaces");
     }
     where = "sensor " + sensor.name;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      if (std::find(std::begin(kSensorKeys), std::end(kSensorKeys), key) == std::end(kSensorKeys)) {
+        fail(where, "unknown key '" + key + "' (line " + std::to_string(entry.first.Mark().line + 1) +
+                        "); a sensor's keys: name, position, look_at or orientation, intrinsics, "
+                        "resolution, range, rate, masks");
+      }
+    }
     sensor.position = vector3(require(node, "position", where), where + ".position");
     if (node["look_at"] && node["orientation"]) {
       fail(where, "gives both look_at and orientation: give exactly one of them");
@@ -81,12 +138,12 @@ class RigReader {
     const YAML::Node intrinsics = require(node, "intrinsics", where);
     const std::string at = where + ".intrinsics";
     core::CameraIntrinsics native;
-    native.fx = number(require(intrinsics, "fx", at), at + ".fx");
-    native.fy = number(require(intrinsics, "fy", at), at + ".fy");
+    native.fx = bounded(require(intrinsics, "fx", at), at + ".fx", 0.0, kMaxFocalLength, "pixels");
+    native.fy = bounded(require(intrinsics, "fy", at), at + ".fy", 0.0, kMaxFocalLength, "pixels");
     native.cx = number(require(intrinsics, "cx", at), at + ".cx");
     native.cy = number(require(intrinsics, "cy", at), at + ".cy");
-    native.width = static_cast<int>(number(require(intrinsics, "width", at), at + ".width"));
-    native.height = static_cast<int>(number(require(intrinsics, "height", at), at + ".height"));
+    native.width = pixels(require(intrinsics, "width", at), at + ".width");
+    native.height = pixels(require(intrinsics, "height", at), at + ".height");
     const std::string native_error = native.validationError();
     if (!native_error.empty()) fail(at, native_error);
     sensor.intrinsics = native;
@@ -95,8 +152,8 @@ class RigReader {
       if (!resolution.IsSequence() || resolution.size() != 2) {
         fail(where + ".resolution", "must be [width, height]");
       }
-      const int width = static_cast<int>(number(resolution[0], where + ".resolution[0]"));
-      const int height = static_cast<int>(number(resolution[1], where + ".resolution[1]"));
+      const int width = pixels(resolution[0], where + ".resolution[0]");
+      const int height = pixels(resolution[1], where + ".resolution[1]");
       if (width <= 0 || height <= 0 || width > native.width || height > native.height) {
         fail(where + ".resolution", std::to_string(width) + "x" + std::to_string(height) +
                                         " must be positive and at most the native " +
@@ -109,7 +166,7 @@ class RigReader {
       const YAML::Node range = node["range"];
       if (!range.IsSequence() || range.size() != 2) fail(where + ".range", "must be [min, max] in m");
       sensor.min_range = number(range[0], where + ".range[0]");
-      sensor.max_range = number(range[1], where + ".range[1]");
+      sensor.max_range = bounded(range[1], where + ".range[1]", 0.0, kMaxRange, "m");
       if (!(sensor.min_range > 0.0 && sensor.max_range > sensor.min_range)) {
         fail(where + ".range", "must satisfy 0 < min < max");
       }
@@ -189,9 +246,21 @@ RigConfig parseRigConfig(const std::string& yaml_text, const std::string& source
     throw RigConfigError(source + ": not valid YAML: " + error.what());
   }
   RigConfig rig;
-  if (root["world_frame"]) rig.world_frame = root["world_frame"].as<std::string>();
+  if (root.IsNull()) reader.fail("rig", "the file is empty; a rig file lists its sensors (see config/rig_3_xtion.yaml)");
+  if (!root.IsMap()) reader.fail("rig", "must be a map with world_frame and sensors, not " + yamlTypeName(root));
+  if (const auto duplicate = findDuplicateKey(root)) reader.fail("line " + std::to_string(duplicate->line), describe(*duplicate));
+  for (const auto& entry : root) {
+    const std::string key = entry.first.Scalar();
+    if (key != "world_frame" && key != "sensors") {
+      reader.fail("line " + std::to_string(entry.first.Mark().line + 1),
+                  "unknown key '" + key + "'; a rig file has world_frame and sensors");
+    }
+  }
+  if (root["world_frame"]) rig.world_frame = reader.text(root["world_frame"], "world_frame");
   const YAML::Node sensors = reader.require(root, "sensors", "rig");
-  if (!sensors.IsSequence() || sensors.size() == 0) reader.fail("sensors", "must be a non-empty list");
+  if (!sensors.IsSequence() || sensors.size() == 0) {
+    reader.fail("sensors", "must be a non-empty list of sensors, not " + yamlTypeName(sensors));
+  }
   std::set<std::string> names;
   for (size_t i = 0; i < sensors.size(); ++i) {
     rig.sensors.push_back(reader.sensor(sensors[i], static_cast<int>(i)));

@@ -81,6 +81,28 @@ TEST(RigConfig, BadFilesNameTheKey) {
   EXPECT_THROW(loadRigConfig("/nonexistent/rig.yaml"), RigConfigError);
 }
 
+// Sizes and distances no rig has are refused before anything is sized by them (issue 16).
+TEST(RigConfig, BoundsTypesAndUnknownKeys) {
+  const auto with = [](const std::string& from, const std::string& to) {
+    std::string text = kGoodSensor;
+    text.replace(text.find(from), from.size(), to);
+    return errorOf(text);
+  };
+  const std::string wide = with("width: 640", "width: 1e300");
+  EXPECT_NE(wide.find("sensor xtion1.intrinsics.width: 1e+300 must be a whole number of pixels in "
+                      "1..10000"), std::string::npos) << wide;
+  const std::string far = with("2.5, 0.0", "1e300, 0.0");
+  EXPECT_NE(far.find("sensor xtion1.position[0]: 1e+300 m is outside -1000..1000 m"),
+            std::string::npos) << far;
+  const std::string colour = errorOf(std::string(kGoodSensor) + "    colour: red\n");
+  EXPECT_NE(colour.find("sensor xtion1: unknown key 'colour'"), std::string::npos) << colour;
+  const std::string named = with("name: xtion1", "name: [a, b]");
+  EXPECT_NE(named.find("sensors[0].name: must be a string, not a list"), std::string::npos) << named;
+  const std::string twice = errorOf(std::string(kGoodSensor) + "    rate: 15\n");
+  EXPECT_NE(twice.find("key 'sensors/resolution' is given twice (lines 7 and 8)"), std::string::npos) << twice;
+  EXPECT_NE(errorOf("").find("the file is empty"), std::string::npos) << errorOf("");
+}
+
 TEST(RigConfig, ASensorMayPublishSkeletonsOnly) {
   EXPECT_TRUE(parseRigConfig(kGoodSensor, "test.yaml").sensors[0].masks);
   const std::string without = std::string(kGoodSensor) + "    masks: false\n";
