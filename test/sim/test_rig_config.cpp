@@ -98,7 +98,7 @@ TEST(RigConfig, BoundsTypesAndUnknownKeys) {
   EXPECT_NE(colour.find("sensor xtion1: unknown key 'colour'"), std::string::npos) << colour;
   const std::string named = with("name: xtion1", "name: [a, b]");
   EXPECT_NE(named.find("sensors[0].name: must be a string, not a list"), std::string::npos) << named;
-  const std::string twice = errorOf(std::string(kGoodSensor) + "    rate: 15\n");
+  const std::string twice = errorOf(std::string(kGoodSensor) + "    resolution: [80, 60]\n");
   EXPECT_NE(twice.find("key 'sensors/resolution' is given twice (lines 7 and 8)"), std::string::npos) << twice;
   EXPECT_NE(errorOf("").find("the file is empty"), std::string::npos) << errorOf("");
 }
