@@ -8,6 +8,8 @@
 #include <functional>
 #include <sstream>
 
+#include "skeleton_fusion/config/yaml_checks.h"
+
 namespace skeleton_fusion::import {
 
 namespace {
@@ -153,6 +155,10 @@ ImportFormat parseImportFormat(const std::string& yaml_text, const std::string& 
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& error) {
     throw ImportFormatError(path, error.mark.line + 1, "", "not valid YAML: " + error.msg);
+  }
+  if (root.IsNull()) throw ImportFormatError(path, 0, "", "the file is empty; a format file needs at least joint_map and output (see config/import_format_*.yaml)");
+  if (const auto duplicate = findDuplicateKey(root)) {
+    throw ImportFormatError(path, duplicate->line, duplicate->key, describe(*duplicate));
   }
   ImportFormat format;
   format.path = path;

@@ -85,6 +85,11 @@ std::optional<double> numberIn(std::string_view cell) {
   return value;
 }
 
+// m; a joint farther from the file's origin is no capture's (a wrong unit, a damaged row).
+constexpr double kMaxCoordinate = 1000.0;
+// Hz; a TRC DataRate or CameraRate above is no capture's.
+constexpr double kMaxTrcRate = 100000.0;
+
 std::string shortLine(std::string_view text) {
   return text.size() <= 120 ? std::string(text) : std::string(text.substr(0, 117)) + "...";
 }
@@ -133,6 +138,17 @@ TrcHeader readTrcHeader(const std::vector<Line>& lines, size_t start, const std:
       else if (value == "m") header.metres_per_unit = 1.0;
       else throw fail(start + 2, "Units " + quoted(value) + " is not mm, cm or m");
       has_units = true;
+    } else if (names[i] == "DataRate" || names[i] == "CameraRate" || names[i] == "OrigDataRate") {
+      const std::optional<double> rate = numberIn(value);
+      if (!rate || !(*rate > 0.0) || *rate > kMaxTrcRate) {
+        throw fail(start + 2, std::string(names[i]) + " " + quoted(value) +
+                                  " is not a rate in (0, 100000] Hz");
+      }
+    } else if (names[i] == "NumFrames" || names[i] == "OrigNumFrames") {
+      const std::optional<double> count = numberIn(value);
+      if (!count || *count < 0 || *count > 1e9 || *count != std::floor(*count)) {
+        throw fail(start + 2, std::string(names[i]) + " " + quoted(value) + " is not a frame count (0..1e9)");
+      }
     } else if (names[i] == "NumMarkers") {
       const std::optional<double> count = numberIn(value);
       if (!count || *count < 1 || *count != std::floor(*count)) throw fail(start + 2, "NumMarkers " + quoted(value) + " is not a count");
@@ -316,6 +332,14 @@ Recording parseRecording(const ImportFormat& format, const std::string& text,
         }
       }
       Eigen::Vector3d file_position(x.value_or(0.0), y.value_or(0.0), z.value_or(0.0));
+      for (int axis = 0; axis < 3 && problem.empty(); ++axis) {
+        if (std::abs(metres_per_unit * file_position[axis]) > kMaxCoordinate) {
+          const int column = axis == 0 ? c.x : axis == 1 ? c.y : c.z;
+          problem = cellName(column) + " " + quoted(cells[column]) + " is " +
+                    std::to_string(metres_per_unit * file_position[axis]) +
+                    " m from the origin, beyond the 1000 m of any capture (a unit or a damaged row?)";
+        }
+      }
       if (format.untracked_when_zero && file_position.isZero(0.0)) confidence = 0.0;
       positions[source] = format.axes * (metres_per_unit * file_position);
       confidences[source] = confidence;
