@@ -1,4 +1,5 @@
 #include "skeleton_fusion/sim/nite_error_model.h"
+#include "skeleton_fusion/config/yaml_checks.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -143,6 +144,7 @@ NiteErrorParams parseNiteErrorParams(const std::string& yaml_text, const std::st
   }
   if (root.IsNull()) return params;
   if (!root.IsMap()) throw std::runtime_error(source + ": must be a map of parameters");
+  if (const auto duplicate = findDuplicateKey(root)) throw std::runtime_error(source + ": " + describe(*duplicate));
   bool correlation_given = false;
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();

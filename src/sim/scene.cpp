@@ -1,4 +1,5 @@
 #include "skeleton_fusion/sim/scene.h"
+#include "skeleton_fusion/config/yaml_checks.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -114,6 +115,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& source, const 
   }
   const SceneReader reader(source, folder);
   if (!root.IsMap()) reader.fail("the file", "must be a map with the key 'people'");
+  if (const auto duplicate = findDuplicateKey(root)) reader.fail("line " + std::to_string(duplicate->line), describe(*duplicate));
   Scene scene;
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
