@@ -1,5 +1,6 @@
 #include "skeleton_fusion/config/yaml_checks.h"
 
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -45,7 +46,10 @@ std::string yamlTypeName(const YAML::Node& node) {
   if (YAML::convert<double>::decode(node, number) && std::isfinite(number)) {
     return "a number (" + node.Scalar() + ")";
   }
-  return "a string ('" + node.Scalar() + "')";
+  // At most 40 characters, anything unprintable as '?': a binary file makes a long "string".
+  std::string text;
+  for (const char c : node.Scalar().substr(0, 40)) text += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  return "a string ('" + text + (node.Scalar().size() > 40 ? "...')" : "')");
 }
 
 std::string yamlPlace(const YAML::Node& node) {
