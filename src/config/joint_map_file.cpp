@@ -1,5 +1,4 @@
 #include "skeleton_fusion/config/joint_map_file.h"
-#include "skeleton_fusion/config/yaml_checks.h"
 
 #include <algorithm>
 #include <fstream>
@@ -113,9 +112,6 @@ JointMapSpec readJointMapSpec(const YAML::Node& node, const std::string& origin,
     throw JointMapError(origin, node.IsDefined() ? lineOf(node) : 0, key_prefix,
                         "a joint map is a mapping with the keys source_joints, confidence and "
                         "joints");
-  }
-  if (const auto duplicate = findDuplicateKey(node)) {
-    throw JointMapError(origin, duplicate->line, key_prefix + duplicate->key, describe(*duplicate));
   }
   JointMapSpec spec;
   spec.origin = origin;

@@ -13,7 +13,6 @@
 #include <string_view>
 
 #include "skeleton_fusion/config/joint_map_file.h"
-#include "skeleton_fusion/config/yaml_checks.h"
 
 namespace skeleton_fusion::sim {
 
@@ -418,7 +417,6 @@ JointMapSpec parseJointMap(const std::string& yaml_text, const std::string& orig
                    "a joint map must map each of the 15 skeleton joints to a list "
                    "of BVH joint names");
   }
-  if (const auto duplicate = findDuplicateKey(root)) throw BvhError(origin, duplicate->line, describe(*duplicate));
   JointMapSpec spec;
   spec.origin = origin;
   spec.source_kind = "BVH joint";
