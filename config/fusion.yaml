@@ -1,6 +1,10 @@
 # skeleton_fusion: parameters of the fusion core (FusionParams in
 # include/skeleton_fusion/core/fusion_engine.h). fusion.launch loads it (params:=FILE), fuse_bag
-# reads it (--params FILE). Units: metres, seconds.
+# reads it (--params FILE). Units: metres, seconds. Every value is checked against its bounds
+# wherever it is read (this file, the parameter server, dynamic_reconfigure), e.g. window
+# 1..1000, mu 0..1, sigma above 0 up to 10: README.md, "Bounds of the parameters and files"
+# lists them all. A value out of bounds, not finite or of the wrong type, an unknown key and a
+# key given twice are refused naming the key and its line.
 
 # kalman0 | kalman1 | viterbi_only | full (the paper's hypotheses with the package's noise terms,
 # majority start and coasting limit) | full_mirror (full + mirrored sensor skeletons and the
