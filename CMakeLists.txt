@@ -504,7 +504,7 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/packaging/check_linkage ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
   add_test(NAME packaging_command_lines
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/packaging/check_command_lines ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
-  # Malformed files and values, a table of rows (issue 16): about 20 s.
+  # Malformed files and values, a table of 261 rows (issue 16): about 30 s.
   add_test(NAME packaging_malformed_inputs
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/packaging/check_malformed_inputs ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
   add_test(NAME packaging_install_space
