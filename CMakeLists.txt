@@ -82,10 +82,11 @@ target_link_libraries(skeleton_fusion_core ${OpenCV_LIBS})
 
 # --- The fusion's parameters from a YAML file (fuse_bag, fusion_demo): ROS-free, yaml-cpp. ---
 add_library(skeleton_fusion_params_file src/config/fusion_params_file.cpp)
-target_link_libraries(skeleton_fusion_params_file skeleton_fusion_core ${YAML_CPP_LIBRARIES})
+target_link_libraries(skeleton_fusion_params_file skeleton_fusion_joint_map_file skeleton_fusion_core
+  ${YAML_CPP_LIBRARIES})
 
 # --- Joint maps from YAML (config/joint_map_*.yaml, the BVH maps): ROS-free, yaml-cpp. -------
-add_library(skeleton_fusion_joint_map_file src/config/joint_map_file.cpp)
+add_library(skeleton_fusion_joint_map_file src/config/joint_map_file.cpp src/config/yaml_checks.cpp)
 target_link_libraries(skeleton_fusion_joint_map_file skeleton_fusion_core ${YAML_CPP_LIBRARIES})
 
 # --- Importing tabular recordings (import_skeletons): ROS-free, yaml-cpp. ---------------------
@@ -511,6 +512,9 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/packaging/check_linkage ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
   add_test(NAME packaging_command_lines
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/packaging/check_command_lines ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+  # Malformed files and values, a table of 261 rows (issue 16): about 30 s.
+  add_test(NAME packaging_malformed_inputs
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/packaging/check_malformed_inputs ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
   add_test(NAME packaging_install_space
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/packaging/check_install_space ${CMAKE_INSTALL_PREFIX}
       ${CMAKE_CURRENT_SOURCE_DIR})

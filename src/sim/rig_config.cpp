@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "skeleton_fusion/config/yaml_checks.h"
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -10,6 +13,18 @@
 namespace skeleton_fusion::sim {
 
 namespace {
+
+// m; a sensor farther from the world origin is a typo (a unit, an exponent).
+constexpr double kMaxCoordinate = 1000.0;
+// pixels; no depth camera has a wider or taller image (an allocation is sized by it).
+constexpr int kMaxImageSide = 10000;
+// pixels; a focal length above is no lens's at these sizes.
+constexpr double kMaxFocalLength = 1e5;
+// m; no depth sensor reads farther.
+constexpr double kMaxRange = 100.0;
+
+const char* const kSensorKeys[] = {"name", "position", "look_at", "orientation", "intrinsics",
+                                   "resolution", "range", "rate", "masks"};
 
 class RigReader {
  public:
@@ -34,27 +49,44 @@ class RigReader {
     }
   }
 
-  // A size in pixels: a whole number checked before the conversion to int (a double beyond
-  // int's range converted is undefined behaviour; the fuzzer found width: 1e300).
+  // A number within [low, high].
+  double bounded(const YAML::Node& node, const std::string& where, double low, double high,
+                 const std::string& unit) const {
+    const double value = number(node, where);
+    if (value < low || value > high) {
+      std::ostringstream text;
+      text << value << " " << unit << " is outside " << low << ".." << high << " " << unit
+           << " (line " << node.Mark().line + 1 << ")";
+      fail(where, text.str());
+    }
+    return value;
+  }
+
+  // A whole number of pixels in 1..kMaxImageSide.
   int pixels(const YAML::Node& node, const std::string& where) const {
     const double value = number(node, where);
-    if (!(value >= 0.0 && value <= 100000.0) || value != std::floor(value)) {
-      fail(where, std::to_string(value) + " is not a whole number of pixels in 0..100000");
+    if (value != std::floor(value) || value < 1 || value > kMaxImageSide) {
+      std::ostringstream text;
+      text << value << " must be a whole number of pixels in 1.." << kMaxImageSide << " (line "
+           << node.Mark().line + 1 << ")";
+      fail(where, text.str());
     }
     return static_cast<int>(value);
   }
 
   std::string text(const YAML::Node& node, const std::string& where) const {
     if (!node.IsScalar()) {
-      fail(where, "must be a name, not a list or map (line " + std::to_string(node.Mark().line + 1) + ")");
+      fail(where, "must be a string, not " + yamlTypeName(node) + " (line " +
+                      std::to_string(node.Mark().line + 1) + ")");
     }
     return node.Scalar();
   }
 
   Eigen::Vector3d vector3(const YAML::Node& node, const std::string& where) const {
     if (!node.IsSequence() || node.size() != 3) fail(where, "must be a list of 3 numbers [x, y, z]");
-    return {number(node[0], where + "[0]"), number(node[1], where + "[1]"),
-            number(node[2], where + "[2]")};
+    return {bounded(node[0], where + "[0]", -kMaxCoordinate, kMaxCoordinate, "m"),
+            bounded(node[1], where + "[1]", -kMaxCoordinate, kMaxCoordinate, "m"),
+            bounded(node[2], where + "[2]", -kMaxCoordinate, kMaxCoordinate, "m")};
   }
 
   // [x, y, z, w], normalised when within 1 % of unit length.
@@ -78,6 +110,14 @@ class RigReader {
       fail(where + ".name", "'" + sensor.name + "' must be a non-empty name without '/' or spaces");
     }
     where = "sensor " + sensor.name;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      if (std::find(std::begin(kSensorKeys), std::end(kSensorKeys), key) == std::end(kSensorKeys)) {
+        fail(where, "unknown key '" + key + "' (line " + std::to_string(entry.first.Mark().line + 1) +
+                        "); a sensor's keys: name, position, look_at or orientation, intrinsics, "
+                        "resolution, range, rate, masks");
+      }
+    }
     sensor.position = vector3(require(node, "position", where), where + ".position");
     if (node["look_at"] && node["orientation"]) {
       fail(where, "gives both look_at and orientation: give exactly one of them");
@@ -98,8 +138,8 @@ class RigReader {
     const YAML::Node intrinsics = require(node, "intrinsics", where);
     const std::string at = where + ".intrinsics";
     core::CameraIntrinsics native;
-    native.fx = number(require(intrinsics, "fx", at), at + ".fx");
-    native.fy = number(require(intrinsics, "fy", at), at + ".fy");
+    native.fx = bounded(require(intrinsics, "fx", at), at + ".fx", 0.0, kMaxFocalLength, "pixels");
+    native.fy = bounded(require(intrinsics, "fy", at), at + ".fy", 0.0, kMaxFocalLength, "pixels");
     native.cx = number(require(intrinsics, "cx", at), at + ".cx");
     native.cy = number(require(intrinsics, "cy", at), at + ".cy");
     native.width = pixels(require(intrinsics, "width", at), at + ".width");
@@ -126,7 +166,7 @@ class RigReader {
       const YAML::Node range = node["range"];
       if (!range.IsSequence() || range.size() != 2) fail(where + ".range", "must be [min, max] in m");
       sensor.min_range = number(range[0], where + ".range[0]");
-      sensor.max_range = number(range[1], where + ".range[1]");
+      sensor.max_range = bounded(range[1], where + ".range[1]", 0.0, kMaxRange, "m");
       if (!(sensor.min_range > 0.0 && sensor.max_range > sensor.min_range)) {
         fail(where + ".range", "must satisfy 0 < min < max");
       }
@@ -205,12 +245,22 @@ RigConfig parseRigConfig(const std::string& yaml_text, const std::string& source
   } catch (const YAML::Exception& error) {
     throw RigConfigError(source + ": not valid YAML: " + error.what());
   }
-  // A file of one scalar or a list: yaml-cpp's operator[] would throw its own BadSubscript.
-  if (!root.IsMap()) throw RigConfigError(source + ": must be a map with the key 'sensors'");
   RigConfig rig;
+  if (root.IsNull()) reader.fail("rig", "the file is empty; a rig file lists its sensors (see config/rig_3_xtion.yaml)");
+  if (!root.IsMap()) reader.fail("rig", "must be a map with world_frame and sensors, not " + yamlTypeName(root));
+  if (const auto duplicate = findDuplicateKey(root)) reader.fail("line " + std::to_string(duplicate->line), describe(*duplicate));
+  for (const auto& entry : root) {
+    const std::string key = entry.first.Scalar();
+    if (key != "world_frame" && key != "sensors") {
+      reader.fail("line " + std::to_string(entry.first.Mark().line + 1),
+                  "unknown key '" + key + "'; a rig file has world_frame and sensors");
+    }
+  }
   if (root["world_frame"]) rig.world_frame = reader.text(root["world_frame"], "world_frame");
   const YAML::Node sensors = reader.require(root, "sensors", "rig");
-  if (!sensors.IsSequence() || sensors.size() == 0) reader.fail("sensors", "must be a non-empty list");
+  if (!sensors.IsSequence() || sensors.size() == 0) {
+    reader.fail("sensors", "must be a non-empty list of sensors, not " + yamlTypeName(sensors));
+  }
   std::set<std::string> names;
   for (size_t i = 0; i < sensors.size(); ++i) {
     rig.sensors.push_back(reader.sensor(sensors[i], static_cast<int>(i)));
