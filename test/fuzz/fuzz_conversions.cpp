@@ -150,7 +150,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const std::invalid_argument&) {
     return 0;
   }
-  sf::describeUnmaskedSkeletons(problems);
+  sf::describeUnlabelledUsers(problems);
+  sf::describeUsersWithoutPixels(problems);
   const Eigen::Vector3d sensor = capture.sensor_to_world.translation();
   for (const sf::core::SensorUser& user : frame.users) {
     require(user.mask.empty() || user.mask.pixels.size() == size_t(user.mask.width) * size_t(user.mask.height),
