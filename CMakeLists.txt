@@ -72,6 +72,8 @@ add_library(skeleton_fusion_core
   src/core/debug_overlay.cpp
   src/core/recent_samples.cpp
   src/core/flood_guard.cpp
+  src/core/sensor_clock_guard.cpp
+  src/core/capture_thinner.cpp
   src/core/input_plausibility.cpp
   src/core/joint_frames.cpp
   src/core/assignment.cpp
@@ -298,7 +300,7 @@ if(CATKIN_ENABLE_TESTING)
       test_labelling_cues test_hypothesis_scorer
       test_frame_grouper test_person_fusion test_debug_overlay test_recent_samples
       test_joint_frames test_flood_guard test_input_plausibility test_assignment
-      test_person_association test_joint_map)
+      test_person_association test_joint_map test_sensor_clock_guard test_capture_thinner)
     catkin_add_gtest(${core_test} test/core/${core_test}.cpp)
     target_link_libraries(${core_test} skeleton_fusion_test_support gtest_main)
   endforeach()

@@ -207,6 +207,49 @@ TEST(FrameGrouper, SilentSensorIsWaitedForThenGoneThenWaitedForAgain) {
   EXPECT_GT(grouper.stats().partial_groups, 20);
 }
 
+TEST(FrameGrouper, ExcludedSensorIsNotWaitedForAtAll) {
+  // As above, but the caller excludes sensor 2 as soon as it stops (its stamps quarantined):
+  // the groups without it are complete at once, not after max_wait; included again, it is
+  // waited for again.
+  std::mt19937 random(3);
+  std::vector<Capture> captures;
+  const int frames = 180;
+  addSensor(&captures, 0, frames, kPeriod, 0.000, 0.0, 0.005, &random);
+  addSensor(&captures, 1, frames, kPeriod, 0.004, 0.0, 0.005, &random);
+  std::vector<Capture> third;
+  addSensor(&third, 2, frames, kPeriod, 0.009, 0.0, 0.005, &random);
+  for (const Capture& capture : third) {
+    if (capture.stamp < 2.0 || capture.stamp >= 4.0) captures.push_back(capture);
+  }
+  sortByArrival(&captures);
+  Grouper grouper(3, Grouper::Params());
+  std::vector<Emitted> emitted;
+  for (const Capture& capture : captures) {
+    if (capture.sensor == 0 && capture.stamp >= 2.0 && capture.stamp < 2.1) grouper.setExcluded(2, true);
+    if (capture.sensor == 2 && capture.stamp >= 4.0) grouper.setExcluded(2, false);
+    TestFrame frame{capture.sensor, capture.index, capture.stamp, capture.arrival,
+                    std::make_unique<int>(capture.index)};
+    grouper.add(capture.sensor, capture.stamp, std::move(frame), capture.arrival);
+    collect(&grouper, capture.arrival, &emitted);
+  }
+  collect(&grouper, captures.back().arrival + 0.2, &emitted);
+  expectWellFormed(emitted, grouper, captures.size());
+  EXPECT_EQ(emitted.size(), static_cast<size_t>(frames));
+  for (const Emitted& out : emitted) {
+    // The instant before the exclusion (sensor 2's frame of it never came) waited as usual.
+    if (out.group.stamp > 1.95 && out.group.stamp < 2.0) continue;
+    EXPECT_TRUE(out.group.complete) << "stamp " << out.group.stamp;
+    EXPECT_DOUBLE_EQ(out.emitted_at, latestArrival(out.group)) << "stamp " << out.group.stamp;
+    if (out.group.stamp > 2.0 && out.group.stamp < 3.99) EXPECT_EQ(out.group.members.size(), 2u);
+    if (out.group.stamp > 4.05) EXPECT_EQ(out.group.members.size(), 3u);
+  }
+  EXPECT_LE(grouper.stats().partial_groups, 1);
+  grouper.reset();  // keeps the exclusions
+  grouper.setExcluded(0, true);
+  EXPECT_TRUE(grouper.isGone(0, 0.0));
+  EXPECT_FALSE(grouper.isGone(1, 0.0));
+}
+
 TEST(FrameGrouper, SixtyHertzSensorGivesOneFramePerGroup) {
   // Sensor 1 runs at 60 Hz among 30 Hz sensors 0 and 2; tried with it arriving with, before
   // and after the others.

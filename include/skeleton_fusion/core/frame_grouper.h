@@ -18,7 +18,8 @@
 // frame arrived, or when a newer group is complete (each sensor sends its frames in stamp
 // order, so nothing more can come for the older one). A sensor is gone once no frame of it has
 // arrived for gone_after (never-seen sensors count from the first call); from its next frame
-// on it is waited for again. A frame is late (dropped, counted) when its stamp is not after
+// on it is waited for again; a sensor the caller excludes (setExcluded) is gone until included
+// again. A frame is late (dropped, counted) when its stamp is not after
 // the newest emitted group's, or when it fits no open group and lies within sync_window after
 // that stamp (it belonged to that group). A stamp older than the newest seen by more than
 // max_jump_back (a bag looping) clears everything, then is grouped afresh.
@@ -98,6 +99,7 @@ class FrameGrouper {
     const std::string error = params.validationError();
     if (!error.empty()) throw std::invalid_argument("FrameGrouper: " + error);
     sensors_.resize(sensor_count);
+    excluded_.assign(sensor_count, false);
   }
 
   // Adds one sensor's frame with its capture stamp; `arrival` is when it arrived, on the clock
@@ -138,15 +140,24 @@ class FrameGrouper {
   }
 
   const Stats& stats() const { return stats_; }
-  // Forgets every frame, sensor and group not yet polled (as at construction); keeps the stats.
+  // Forgets every frame, sensor and group not yet polled (as at construction); keeps the stats
+  // and the exclusions.
   void reset() { clear(); }
+  // An excluded sensor is not waited for (it counts as gone) until included again: one the
+  // caller refuses for a while (its stamps quarantined, its flood thinned). Its frames, if
+  // added, are grouped as any other's.
+  void setExcluded(int sensor, bool excluded) {
+    if (sensor >= 0 && sensor < sensor_count_) excluded_[sensor] = excluded;
+  }
 
   int sensorCount() const { return sensor_count_; }
   const Params& params() const { return params_; }
   size_t openGroups() const { return open_.size(); }
   size_t readyGroups() const { return ready_.size(); }
   bool isGone(int sensor, double now) const {
-    if (!clock_started_ || sensor < 0 || sensor >= sensor_count_) return false;
+    if (sensor < 0 || sensor >= sensor_count_) return false;
+    if (excluded_[sensor]) return true;
+    if (!clock_started_) return false;
     const SensorState& state = sensors_[sensor];
     return now - (state.seen ? state.last_arrival : clock_start_) > params_.gone_after;
   }
@@ -352,6 +363,7 @@ class FrameGrouper {
   Params params_;
   Stats stats_;
   std::vector<SensorState> sensors_;
+  std::vector<bool> excluded_;  // by setExcluded()
   std::vector<OpenGroup> open_;  // sorted by earliest stamp, all after last_emitted_stamp_
   std::deque<Group> ready_;      // emitted by add() (overflow), awaiting poll(); bounded too
   long next_id_ = 0;
