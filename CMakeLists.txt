@@ -477,6 +477,10 @@ if(CATKIN_ENABLE_TESTING)
 
   # The fusion nodelet of fusion.launch under load and a flood: about 40 s.
   find_package(bond REQUIRED)
+  add_rostest_gtest(test_fault_isolation test/ros/fusion_fault_isolation.test
+    test/ros/test_fault_isolation.cpp)
+  target_link_libraries(test_fault_isolation ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_fault_isolation ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(test_fusion_under_load test/ros/fusion_under_load.test
     test/ros/test_fusion_under_load.cpp)
   target_link_libraries(test_fusion_under_load ${catkin_LIBRARIES} gtest)

@@ -78,6 +78,25 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   core::FloodGuardParams flooding;
   const double max_capture_rate = numberParam(pnh_, "max_capture_rate", 150.0);
   flooding.max_rate = 3.0 * max_capture_rate;  // a capture is three messages
+  flooding.pause = 1.0;  // short: a sensor whose flood ended fuses again within 2 s
+  core::CaptureThinnerParams thinning;
+  thinning.max_rate = std::min(max_capture_rate, 10000.0);  // 0: the rig's rate bounds alone
+  thinning.instant = grouping.sync_window;
+  core::SensorClockGuardParams clocks;
+  clocks.tolerance = numberParam(pnh_, "clock_tolerance", clocks.tolerance);
+  clocks.rejoin_after = numberParam(pnh_, "rejoin_after", clocks.rejoin_after);
+  clocks.max_step_back = grouping.sync_window;
+  clocks.live_after = grouping.gone_after;
+  clocks.loop_window = grouping.max_jump_back;
+  if (!(clocks.tolerance >= 0.02 && clocks.tolerance <= 60.0) || !(clocks.tolerance > grouping.sync_window)) {
+    throw std::invalid_argument("~clock_tolerance " + std::to_string(clocks.tolerance) +
+                                " s must be in [0.02, 60] and above ~sync_window (" +
+                                std::to_string(grouping.sync_window) + " s)");
+  }
+  if (!(clocks.rejoin_after >= 0.0 && clocks.rejoin_after <= 10.0)) {
+    throw std::invalid_argument("~rejoin_after " + std::to_string(clocks.rejoin_after) +
+                                " s must be in [0, 10]");
+  }
   max_joint_distance_ = numberParam(pnh_, "max_joint_distance", core::kDefaultMaxJointDistance);
   if (!(max_capture_rate >= 0.0)) {
     throw std::invalid_argument("~max_capture_rate " + std::to_string(max_capture_rate) +
@@ -91,6 +110,8 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   grouper_ = std::make_unique<core::FrameGrouper<SensorFrame>>(
       static_cast<int>(sensor_names_.size()), grouping);
   flood_guard_ = std::make_unique<core::FloodGuard>(static_cast<int>(sensor_names_.size()), flooding);
+  thinner_ = std::make_unique<core::CaptureThinner>(static_cast<int>(sensor_names_.size()), thinning);
+  clock_guard_ = std::make_unique<core::SensorClockGuard>(static_cast<int>(sensor_names_.size()), clocks);
   fusion_ = std::make_unique<core::PersonFusion>(params);
   requested_params_ = params;
 
@@ -182,6 +203,7 @@ void FusionRos::checkFloods() {
     for (const core::FloodGuard::Stop& stop : decisions.stop) {
       counters_[stop.sensor].last_problem =
           "flooding: " + std::to_string(static_cast<long>(stop.rate)) + " messages/s";
+      grouper_->setExcluded(stop.sensor, true);  // until a capture of it is admitted again
     }
   }
   const core::FloodGuardParams& params = flood_guard_->params();
@@ -216,6 +238,10 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
                           const sensor_msgs::CameraInfo::ConstPtr& info) {
   SensorSubscription& sub = subscriptions_[sensor];
   const ros::Time stamp = skeletons->header.stamp;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!admitAtTheDoor(sensor, stamp.toSec(), ros::WallTime::now().toSec())) return;
+  }
   SensorFrame frame;
   std::string problem;
   bool no_transform = false;
@@ -289,6 +315,54 @@ void FusionRos::onCapture(int sensor, const SkeletonArray::ConstPtr& skeletons,
   wake_.notify_one();
 }
 
+bool FusionRos::admitAtTheDoor(int sensor, double stamp, double arrival) {
+  SensorCounters& counters = counters_[sensor];
+  const std::string& name = sensor_names_[sensor];
+  const core::ClockVerdict verdict = clock_guard_->check(sensor, stamp, arrival);
+  if (verdict == core::ClockVerdict::kRefuse) {
+    ++counters.captures;
+    counters.last_problem = clock_guard_->reason(sensor);
+    if (!counters.refused_at_door) {
+      ROS_WARN_NAMED(name_, "%s: sensor %s quarantined: %s (stamp %.3f); its captures are "
+                     "dropped until its stamps agree with the rig's again", name_.c_str(),
+                     name.c_str(), counters.last_problem.c_str(), stamp);
+    } else {
+      ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s quarantined: %s (stamp %.3f)",
+                              name_.c_str(), name.c_str(), counters.last_problem.c_str(), stamp);
+    }
+    counters.refused_at_door = true;
+    grouper_->setExcluded(sensor, true);
+    return false;
+  }
+  if (verdict == core::ClockVerdict::kBagLoop) {
+    ROS_WARN_NAMED(name_, "%s: every sensor's stamps went back (now %.3f at %s): a bag loop or "
+                   "the rig's clock set back; the grouping and the fusion start afresh",
+                   name_.c_str(), stamp, name.c_str());
+    grouper_->reset();
+    reset_fusion_ = true;
+  }
+  if (!thinner_->admit(sensor, stamp, arrival)) {
+    ++counters.captures;
+    if (!counters.refused_at_door) {
+      ROS_WARN_THROTTLE_NAMED(5.0, name_, "%s: sensor %s sends %.0f captures/s, over its limit "
+                              "%.0f/s: thinned to one capture per instant of the others",
+                              name_.c_str(), name.c_str(), thinner_->rate(sensor, arrival),
+                              thinner_->limit(sensor));
+    }
+    counters.refused_at_door = true;
+    grouper_->setExcluded(sensor, true);
+    return false;
+  }
+  if (counters.refused_at_door) {
+    ROS_INFO_THROTTLE_NAMED(5.0, name_, "%s: sensor %s: its captures are admitted again",
+                            name_.c_str(), name.c_str());
+  }
+  counters.refused_at_door = false;
+  // A thinned sensor is not waited for: the group of the others goes out without it.
+  grouper_->setExcluded(sensor, thinner_->thinned(sensor, arrival));
+  return true;
+}
+
 void FusionRos::onReconfigure(FusionConfig& config, uint32_t /*level*/) {
   std::lock_guard<std::mutex> lock(mutex_);
   core::FusionParams params = requested_params_;
@@ -319,12 +393,16 @@ void FusionRos::work() {
   while (!stopping_ && ros::ok()) {
     std::vector<Group> groups;
     std::optional<core::FusionParams> params;
+    bool reset = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait_for(lock, std::chrono::milliseconds(5));
       groups = grouper_->poll(ros::WallTime::now().toSec());
       params.swap(new_params_);
+      reset = reset_fusion_;
+      reset_fusion_ = false;
     }
+    if (reset) fusion_->reset();
     if (params) {
       try {
         fusion_->setParams(*params);
@@ -440,6 +518,9 @@ void FusionRos::fuse(Group&& group) {
   if (debug_publisher_.getNumSubscribers() > 0) publishDebugImage(inputs, header, published);
 
   std::lock_guard<std::mutex> lock(mutex_);
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    if (inputs[k].present) ++counters_[k].fused;
+  }
   withheld_joints_ += withheld;
   if (!fused.skeletons.empty()) {
     ++published_;
@@ -472,22 +553,39 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   const ros::WallTime wall_now = ros::WallTime::now();
   const double elapsed = std::max(1e-3, (wall_now - counters.reported_at).toSec());
   const double rate = (counters.captures - counters.captures_reported) / elapsed;
+  const long fused_since = counters.fused - counters.fused_reported;
   counters.captures_reported = counters.captures;
+  counters.fused_reported = counters.fused;
   counters.reported_at = wall_now;
   const double age = counters.last_stamp > 0.0 ? now - counters.last_stamp : NAN;
   // A capture is three messages, or one from the skeletons alone.
   const long unpaired =
       counters.messages - 3 * (counters.captures - counters.skeletons_only) - counters.skeletons_only;
   const bool gone = grouper_->isGone(sensor, wall_now.toSec());
+  const double offered_rate = thinner_->rate(sensor, wall_now.toSec());
+  // OK only while its captures are fused: a refused sensor says why, in plain words.
   if (flood_guard_->paused(sensor)) {
     status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
                    "flooding: not listened to for a while (" + counters.last_problem + ")");
+  } else if (clock_guard_->quarantined(sensor)) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
+                   "quarantined: " + clock_guard_->reason(sensor) + "; its captures are dropped");
+  } else if (thinner_->thinned(sensor, wall_now.toSec())) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
+                   "thinned: " + std::to_string(std::lround(offered_rate)) +
+                       " captures/s, over its limit of " +
+                       std::to_string(std::lround(thinner_->limit(sensor))) +
+                       "/s; at most one capture per instant of the others is kept");
   } else if (counters.captures == 0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no capture yet");
   } else if (gone) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "silent: not waited for");
   } else if (counters.invalid + counters.no_transform > 0 && rate < 1.0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "captures refused: " + counters.last_problem);
+  } else if (fused_since == 0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "captures not fused lately" +
+                       (counters.last_problem.empty() ? std::string() : " (last problem: " + counters.last_problem + ")"));
   } else {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "fusing");
   }
@@ -505,6 +603,14 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   status.add("joints refused (farther than max_joint_distance)", counters.far_joints);
   status.add("masks left out (not camera_info's aspect ratio)", counters.refused_masks);
   status.add("skeletons without a mask (user_id 0, over 255, or no pixel)", counters.unmasked_skeletons);
+  status.add("captures fused since the last report", fused_since);
+  status.add("captures fused", counters.fused);
+  status.add("stamps", clock_guard_->quarantined(sensor) ? "quarantined: " + clock_guard_->reason(sensor) : "sane");
+  status.add("captures refused for their stamps (quarantined)", clock_guard_->refused(sensor));
+  status.add("times quarantined for its stamps", clock_guard_->quarantines(sensor));
+  status.add("captures per second offered (last 0.5 s)", offered_rate);
+  status.add("capture rate limit (per second)", thinner_->limit(sensor));
+  status.add("captures thinned out (over the rate limit)", thinner_->dropped(sensor));
   status.add("messages per second (last measured)", flood_guard_->lastRate(sensor));
   status.add("times unsubscribed for flooding", flood_guard_->stops(sensor));
   status.add("last problem", counters.last_problem);
@@ -536,6 +642,7 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("late captures dropped", grouping.late_frames);
   status.add("duplicate captures dropped (a sensor faster than the others)", grouping.replaced_duplicates);
   status.add("resets (stamps went back: bag loop)", grouping.resets + engine.resets);
+  status.add("bag loops (every live sensor's stamps went back)", clock_guard_->bagLoops());
   status.add("groups dropped unpolled", grouping.dropped_unpolled);
   status.add("tracks alive", live_tracks_);
   status.add("tracks started", tracking_stats_.started);

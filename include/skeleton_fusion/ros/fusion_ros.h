@@ -22,8 +22,16 @@
 //   ~publish_sensor_markers (bool) each sensor's raw skeleton in fusion/markers   true
 //   ~debug_image_width (int) px, width of each sensor's tile in fusion/debug_image   160
 //   ~max_capture_rate (double) Hz; a sensor sending more than three messages per capture at
-//                   this rate (a flood) is unsubscribed for 2 s at a time, so that its traffic
-//                   cannot starve the process's network thread; 0: never   150
+//                   this rate (a flood) is unsubscribed for 1 s at a time, so that its traffic
+//                   cannot starve the process's network thread; and a sensor faster than this
+//                   or than 2.5 times the fastest other sensor is thinned at the door to one
+//                   capture per instant of the others (core/capture_thinner.h); 0: never   150
+//   ~clock_tolerance (double) s; a sensor whose stamps are this far from the rig's (its stamp
+//                   minus arrival against the median of the other sensors'), go back, or are 0
+//                   is quarantined on its own: its captures are dropped, counted and reported
+//                   (core/sensor_clock_guard.h), 0.02 to 60   0.25
+//   ~rejoin_after   (double) s of sane stamps after which a quarantined sensor is fused again,
+//                   0 to 10   0.5
 //   ~max_joint_distance (double) m; a sensor's joint farther than this from it is refused,
 //                   and no fused joint is published farther than this from every sensor that
 //                   saw the person   10
@@ -63,11 +71,13 @@
 
 #include "skeleton_fusion/FusionConfig.h"
 #include "skeleton_fusion/SkeletonArray.h"
+#include "skeleton_fusion/core/capture_thinner.h"
 #include "skeleton_fusion/core/flood_guard.h"
 #include "skeleton_fusion/core/frame_grouper.h"
 #include "skeleton_fusion/core/input_plausibility.h"
 #include "skeleton_fusion/core/person_fusion.h"
 #include "skeleton_fusion/core/recent_samples.h"
+#include "skeleton_fusion/core/sensor_clock_guard.h"
 #include "skeleton_fusion/core/silhouette_renderer.h"
 
 namespace skeleton_fusion {
@@ -107,6 +117,9 @@ class FusionRos {
     bool masks_expected = true;   // false: listed in ~sensors_without_masks
     bool masks_seen = false;      // a user_mask has come: captures are paired from then on
     long skeletons_only = 0;      // captures fused from the skeletons alone
+    long fused = 0;               // captures that were members of a fused group
+    long fused_reported = 0;      // `fused` at the last diagnostics update
+    bool refused_at_door = false;  // its last capture was quarantined or thinned away
     std::string last_problem;
   };
 
@@ -117,6 +130,9 @@ class FusionRos {
                  const sensor_msgs::CameraInfo::ConstPtr& info);
   // Any skeletons message: a capture of its own while the sensor has sent no mask.
   void onSkeletons(int sensor, const SkeletonArray::ConstPtr& skeletons);
+  // The door (under mutex_, before any conversion): false when the capture is dropped, its
+  // sensor quarantined for its stamps or thinned for its rate; a bag loop restarts the grouping.
+  bool admitAtTheDoor(int sensor, double stamp, double arrival);
   void onReconfigure(FusionConfig& config, uint32_t level);
   void checkFloods();  // stops listening to flooding sensors, and listens again after the pause
   void work();
@@ -154,6 +170,9 @@ class FusionRos {
   std::optional<core::FusionParams> new_params_;  // for the worker to apply
   std::vector<SensorCounters> counters_;
   std::unique_ptr<core::FloodGuard> flood_guard_;
+  std::unique_ptr<core::SensorClockGuard> clock_guard_;
+  std::unique_ptr<core::CaptureThinner> thinner_;
+  bool reset_fusion_ = false;  // a bag loop: the worker starts the fusion afresh
   long withheld_joints_ = 0;  // fused joints the last check withheld (none, unless a bug)
   core::FusionStats engine_stats_;  // the worker's engines' (summed), copied after each frame
   core::TrackingStats tracking_stats_;
