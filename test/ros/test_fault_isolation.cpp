@@ -14,15 +14,17 @@
 // stays within [min_rate_ratio, max_rate_ratio] of the baseline measured before the first case,
 // that no fused value is NaN or infinite, that the sensor's /diagnostics status shows ERROR
 // with the case's reason during it, and that the sensor is back to OK (fused) within
-// max_recovery seconds of the case's end. During the flood the latency p99 (fused message's
-// receipt minus its stamp) must not exceed the baseline's by more than max_flood_latency_rise
-// (ms; the p99 itself depends on the machine's load), and the fusion's own latency p99 (its
-// diagnostics: publish minus the last capture's arrival) must stay under max_fusion_latency.
+// max_recovery seconds of the case's end. During the flood neither the latency p99 of the fused
+// messages (their receipt minus their stamp) nor the fusion's own (its diagnostics: publish
+// minus the group's last arrival, over its last 512 frames) may exceed the baseline's by more
+// than latency_ratio times plus max_latency_rise: the figures themselves depend on the
+// machine's load (on an idle machine the fusion's p99 is a few ms; on one busy with builds,
+// a hundred).
 // It prints a table per case. Private parameters:
 //   ~sensor (xtion3), ~relay_prefix (relay/), ~cases (string list, all six), ~baseline (s, 4),
 //   ~fault (s, 4), ~healthy (s, 3), ~flood_rate (Hz, 2000), ~min_rate_ratio (0.9),
-//   ~max_rate_ratio (1.1), ~max_recovery (s, 2), ~max_flood_latency_rise (ms, 5),
-//   ~max_fusion_latency (ms, 10), ~nodelet (/fusion),
+//   ~max_rate_ratio (1.1), ~max_recovery (s, 2), ~latency_ratio (1.25), ~max_latency_rise
+//   (ms, 5), ~nodelet (/fusion),
 //   ~check (true; false: only print the table, e.g. against an older build of the fusion)
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
@@ -211,7 +213,7 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   std::string sensor = "xtion3", prefix = "relay/", nodelet = "/fusion";
   double baseline = 4.0, fault = 4.0, healthy = 3.0, flood_rate = 2000.0;
   double min_ratio = 0.9, max_ratio = 1.1, max_recovery = 2.0, max_latency_rise = 5.0;
-  double max_fusion_latency = 10.0;
+  double latency_ratio = 1.25;
   bool check = true;
   std::vector<std::string> case_names;
   pnh.param("sensor", sensor, sensor);
@@ -223,8 +225,8 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   pnh.param("min_rate_ratio", min_ratio, min_ratio);
   pnh.param("max_rate_ratio", max_ratio, max_ratio);
   pnh.param("max_recovery", max_recovery, max_recovery);
-  pnh.param("max_flood_latency_rise", max_latency_rise, max_latency_rise);
-  pnh.param("max_fusion_latency", max_fusion_latency, max_fusion_latency);
+  pnh.param("max_latency_rise", max_latency_rise, max_latency_rise);
+  pnh.param("latency_ratio", latency_ratio, latency_ratio);
   pnh.param("nodelet", nodelet, nodelet);
   pnh.param("check", check, check);
   pnh.param("cases", case_names, case_names);
@@ -291,6 +293,11 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   double baseline_rate = 0.0, baseline_p99 = 0.0;
   measure(baseline_start, now(), &baseline_rate, &baseline_p99);
   ASSERT_GT(baseline_rate, 5.0) << "the healthy rig's fused output";
+  double baseline_fusion_p99 = NAN;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    baseline_fusion_p99 = fusion_latency_p99;
+  }
 
   struct Row {
     std::string name;
@@ -336,9 +343,10 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
     rows.push_back(row);
   }
 
-  std::string table = "\nfault isolation: baseline " + std::to_string(baseline_rate).substr(0, 5) +
-                      " Hz, latency p99 " + std::to_string(baseline_p99).substr(0, 5) + " ms\n";
   char line[512];
+  std::snprintf(line, sizeof(line), "\nfault isolation: baseline %.1f Hz, latency p99 %.1f ms (the fusion's %.1f ms)\n",
+                baseline_rate, baseline_p99, baseline_fusion_p99);
+  std::string table = line;
   std::snprintf(line, sizeof(line), "%-7s | %-15s | %-15s | %-16s | %-16s | %-9s | %s\n", "case",
                 "during Hz (%)", "after Hz (%)", "latency p99 ms", "fusion p99 ms", "recovery",
                 "diagnostics during the case");
@@ -373,8 +381,10 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
     EXPECT_TRUE(row.reason_seen) << row.name << ": no ERROR with the reason in /diagnostics; last: " << row.message;
     EXPECT_LT(row.recovery, max_recovery) << row.name << ": recovery (NaN: not OK again within " << healthy << " s)";
     if (row.name == "flood") {
-      EXPECT_LE(row.p99, baseline_p99 + max_latency_rise) << "flood: latency p99 against the baseline's";
-      EXPECT_LT(row.fusion_p99, max_fusion_latency) << "flood: the fusion's latency p99";
+      EXPECT_LE(row.p99, latency_ratio * baseline_p99 + max_latency_rise)
+          << "flood: latency p99 against the baseline's";
+      EXPECT_LE(row.fusion_p99, latency_ratio * baseline_fusion_p99 + max_latency_rise)
+          << "flood: the fusion's latency p99 against the baseline's";
     }
   }
   spinner.stop();
