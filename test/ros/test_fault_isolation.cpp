@@ -11,7 +11,11 @@
 //           top of its own captures
 // The stamp of a capture is changed alike on its three messages, so they still pair. For each
 // case it asserts that the fusion lives, that the fused output rate during and after the case
-// stays within [min_rate_ratio, max_rate_ratio] of the baseline measured before the first case,
+// stays within [min_rate_ratio, max_rate_ratio] of the baseline measured before the first case
+// (the rate of fused instants: messages stamped less than instant_gap after the last instant
+// counted are of that instant, for on a machine so busy that one sensor's capture comes after its group has gone out
+// partial, the healthy rig gives two messages of one instant now and then; the messages' rate
+// is printed too), that the relayed sensor's captures are fused no more often than that,
 // that no fused value is NaN or infinite, that the sensor's /diagnostics status shows ERROR
 // with the case's reason during it, and that the sensor is back to OK (fused) within
 // max_recovery seconds of the case's end. During the flood neither the latency p99 of the fused
@@ -21,10 +25,11 @@
 // machine's load (on an idle machine the fusion's p99 is a few ms; on one busy with builds,
 // a hundred).
 // It prints a table per case. Private parameters:
-//   ~sensor (xtion3), ~relay_prefix (relay/), ~cases (string list, all six), ~baseline (s, 4),
+//   ~sensor (xtion3), ~relay_prefix (relay/), ~cases (list, or names separated by commas; all
+//   six; "none" is a control, relayed healthy), ~baseline (s, 4),
 //   ~fault (s, 4), ~healthy (s, 3), ~flood_rate (Hz, 2000), ~min_rate_ratio (0.9),
-//   ~max_rate_ratio (1.1), ~max_recovery (s, 2), ~latency_ratio (1.25), ~max_latency_rise
-//   (ms, 5), ~nodelet (/fusion),
+//   ~max_rate_ratio (1.1), ~instant_gap (s, 0.02), ~max_recovery (s, 2), ~latency_ratio (1.25),
+//   ~max_latency_rise (ms, 5), ~nodelet (/fusion),
 //   ~check (true; false: only print the table, e.g. against an older build of the fusion)
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
@@ -170,6 +175,7 @@ class FaultyRelay {
 
 struct Fused {
   double received;  // wall clock
+  double stamp;
   double latency;   // s, receipt (ROS time) minus stamp
 };
 
@@ -177,6 +183,7 @@ struct Status {
   double received;
   int level;
   std::string message;
+  double fused;  // its "captures fused" counter
 };
 
 double percentile(std::vector<double> values, double p) {
@@ -213,7 +220,7 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   std::string sensor = "xtion3", prefix = "relay/", nodelet = "/fusion";
   double baseline = 4.0, fault = 4.0, healthy = 3.0, flood_rate = 2000.0;
   double min_ratio = 0.9, max_ratio = 1.1, max_recovery = 2.0, max_latency_rise = 5.0;
-  double latency_ratio = 1.25;
+  double latency_ratio = 1.25, instant_gap = 0.02;
   bool check = true;
   std::vector<std::string> case_names;
   pnh.param("sensor", sensor, sensor);
@@ -227,16 +234,27 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   pnh.param("max_recovery", max_recovery, max_recovery);
   pnh.param("max_latency_rise", max_latency_rise, max_latency_rise);
   pnh.param("latency_ratio", latency_ratio, latency_ratio);
+  pnh.param("instant_gap", instant_gap, instant_gap);
   pnh.param("nodelet", nodelet, nodelet);
   pnh.param("check", check, check);
-  pnh.param("cases", case_names, case_names);
-  std::vector<Case> cases;
-  for (const Case& c : allCases()) {
-    if (case_names.empty() || std::find(case_names.begin(), case_names.end(), c.name) != case_names.end()) {
-      cases.push_back(c);
+  if (!pnh.getParam("cases", case_names)) {  // a list, or names separated by commas
+    std::string names;
+    pnh.getParam("cases", names);
+    for (size_t from = 0; from < names.size();) {
+      const size_t comma = std::min(names.find(',', from), names.size());
+      if (comma > from) case_names.push_back(names.substr(from, comma - from));
+      from = comma + 1;
     }
   }
-  ASSERT_FALSE(cases.empty()) << "~cases names none of back, zero, behind, ahead, future, flood";
+  std::vector<Case> cases;
+  if (case_names.empty()) cases = allCases();
+  for (const std::string& name : case_names) {
+    if (name == "none") cases.push_back({"none", Fault::kNone, ""});  // a control: relayed healthy
+    for (const Case& c : allCases()) {
+      if (c.name == name) cases.push_back(c);
+    }
+  }
+  ASSERT_FALSE(cases.empty()) << "~cases names none of back, zero, behind, ahead, future, flood, none";
 
   FaultyRelay relay(nh, sensor, prefix);
   std::mutex mutex;
@@ -249,14 +267,20 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
         const double latency = (ros::Time::now() - array->header.stamp).toSec();
         std::lock_guard<std::mutex> lock(mutex);
         if (!finite(*array)) ++non_finite;
-        if (!array->skeletons.empty()) fused.push_back({ros::WallTime::now().toSec(), latency});
+        if (!array->skeletons.empty()) {
+          fused.push_back({ros::WallTime::now().toSec(), array->header.stamp.toSec(), latency});
+        }
       });
   auto diagnostics_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 50,
       [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& array) {
         std::lock_guard<std::mutex> lock(mutex);
         for (const auto& status : array->status) {
           if (endsWith(status.name, "sensor " + prefix + sensor)) {
-            statuses.push_back({ros::WallTime::now().toSec(), status.level, status.message});
+            double fused_captures = NAN;
+            for (const auto& value : status.values) {
+              if (value.key == "captures fused") fused_captures = std::atof(value.value.c_str());
+            }
+            statuses.push_back({ros::WallTime::now().toSec(), status.level, status.message, fused_captures});
           }
           if (endsWith(status.name, ": fusion")) {
             for (const auto& value : status.values) {
@@ -277,21 +301,44 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   ASSERT_TRUE(sensorOk()) << "no fused output with the relayed sensor OK in /diagnostics within 40 s";
   ros::WallDuration(1.0).sleep();
 
-  // Rate (Hz) and latency p99 (ms) of the fused output between two wall times.
-  auto measure = [&](double from, double to, double* rate, double* p99) {
+  // Rate of fused instants and of messages (Hz), latency p99 (ms) of the fused output, and the
+  // rate the relayed sensor's captures were fused at, between two wall times.
+  auto measure = [&](double from, double to, double* instants, double* messages, double* p99,
+                     double* sensor_fused) {
     std::lock_guard<std::mutex> lock(mutex);
-    std::vector<double> latencies;
+    std::vector<double> latencies, stamps;
     for (const Fused& f : fused) {
-      if (f.received >= from && f.received < to) latencies.push_back(f.latency);
+      if (f.received < from || f.received >= to) continue;
+      latencies.push_back(f.latency);
+      stamps.push_back(f.stamp);
     }
-    *rate = latencies.size() / (to - from);
+    std::sort(stamps.begin(), stamps.end());
+    long distinct = 0;
+    double counted = -INFINITY;  // the stamp of the instant last counted
+    for (double stamp : stamps) {
+      if (stamp - counted < instant_gap) continue;
+      ++distinct;
+      counted = stamp;
+    }
+    *instants = distinct / (to - from);
+    *messages = latencies.size() / (to - from);
     *p99 = 1e3 * percentile(latencies, 99.0);
+    const Status* first = nullptr;
+    const Status* last = nullptr;
+    for (const Status& status : statuses) {
+      if (status.received < from || status.received > to || std::isnan(status.fused)) continue;
+      if (first == nullptr) first = &status;
+      last = &status;
+    }
+    *sensor_fused = first != nullptr && last->received > first->received
+                        ? (last->fused - first->fused) / (last->received - first->received)
+                        : NAN;
   };
   auto now = [] { return ros::WallTime::now().toSec(); };
   const double baseline_start = now();
   ros::WallDuration(baseline).sleep();
-  double baseline_rate = 0.0, baseline_p99 = 0.0;
-  measure(baseline_start, now(), &baseline_rate, &baseline_p99);
+  double baseline_rate = 0.0, baseline_messages = 0.0, baseline_p99 = 0.0, baseline_sensor = 0.0;
+  measure(baseline_start, now(), &baseline_rate, &baseline_messages, &baseline_p99, &baseline_sensor);
   ASSERT_GT(baseline_rate, 5.0) << "the healthy rig's fused output";
   double baseline_fusion_p99 = NAN;
   {
@@ -301,7 +348,8 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
 
   struct Row {
     std::string name;
-    double during, after, p99, fusion_p99, recovery;
+    double during, after, during_messages, after_messages, sensor_during, sensor_after;
+    double p99, fusion_p99, recovery;
     bool reason_seen;
     std::string message;
   };
@@ -312,8 +360,8 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
     ros::WallDuration(fault).sleep();
     const double fault_end = now();
     relay.setFault(Fault::kNone, flood_rate);
-    Row row{c.name, 0, 0, 0, NAN, NAN, false, ""};
-    measure(fault_start, fault_end, &row.during, &row.p99);
+    Row row{c.name, 0, 0, 0, 0, NAN, NAN, 0, NAN, NAN, false, ""};
+    measure(fault_start, fault_end, &row.during, &row.during_messages, &row.p99, &row.sensor_during);
     {
       std::lock_guard<std::mutex> lock(mutex);
       row.fusion_p99 = fusion_latency_p99;
@@ -339,25 +387,31 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
       ros::WallDuration(0.02).sleep();
     }
     double after_p99 = 0.0;
-    measure(fault_end, now(), &row.after, &after_p99);
+    measure(fault_end, now(), &row.after, &row.after_messages, &after_p99, &row.sensor_after);
     rows.push_back(row);
   }
 
   char line[512];
-  std::snprintf(line, sizeof(line), "\nfault isolation: baseline %.1f Hz, latency p99 %.1f ms (the fusion's %.1f ms)\n",
-                baseline_rate, baseline_p99, baseline_fusion_p99);
+  std::snprintf(line, sizeof(line), "\nfault isolation: baseline %.1f Hz of fused instants (%.1f Hz of messages; "
+                "%s fused at %.1f Hz), latency p99 %.1f ms (the fusion's %.1f ms)\n",
+                baseline_rate, baseline_messages, sensor.c_str(), baseline_sensor, baseline_p99,
+                baseline_fusion_p99);
   std::string table = line;
-  std::snprintf(line, sizeof(line), "%-7s | %-15s | %-15s | %-16s | %-16s | %-9s | %s\n", "case",
-                "during Hz (%)", "after Hz (%)", "latency p99 ms", "fusion p99 ms", "recovery",
-                "diagnostics during the case");
+  std::snprintf(line, sizeof(line), "%-7s | %-15s | %-15s | %-9s | %-9s | %-11s | %-8s | %-8s | %s\n",
+                "case", "during Hz (%)", "after Hz (%)", "msgs Hz", "sensor Hz", "latency p99",
+                "fusion", "recovery", "diagnostics during the case");
   table += line;
   for (const Row& row : rows) {
-    std::snprintf(line, sizeof(line), "%-7s | %5.1f (%5.1f %%) | %5.1f (%5.1f %%) | %16.1f | %16.1f | %7.2f s | %s%s\n",
+    std::snprintf(line, sizeof(line), "%-7s | %5.1f (%5.1f %%) | %5.1f (%5.1f %%) | %4.0f %4.0f | %4.0f %4.0f | %8.1f ms | %5.1f ms | %6.2f s | %s%s\n",
                   row.name.c_str(), row.during, 100.0 * row.during / baseline_rate, row.after,
-                  100.0 * row.after / baseline_rate, row.p99, row.fusion_p99, row.recovery,
+                  100.0 * row.after / baseline_rate, row.during_messages, row.after_messages,
+                  row.sensor_during, row.sensor_after, row.p99, row.fusion_p99, row.recovery,
                   row.reason_seen ? "" : "(reason not seen) ", row.message.c_str());
     table += line;
   }
+  table += "(msgs Hz: fused messages during, after; sensor Hz: the relayed sensor's captures fused "
+           "per second during, after; latency p99: receipt minus stamp of the fused messages; "
+           "fusion: its own latency p99 over its last 512 frames)\n";
   std::snprintf(line, sizeof(line), "flood: %ld captures republished; non-finite fused messages: %ld\n",
                 relay.flooded(), non_finite);
   table += line;
@@ -378,6 +432,8 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
     EXPECT_LE(row.during, max_ratio * baseline_rate) << row.name << ": rate during the fault";
     EXPECT_GE(row.after, min_ratio * baseline_rate) << row.name << ": rate after the fault";
     EXPECT_LE(row.after, max_ratio * baseline_rate) << row.name << ": rate after the fault";
+    EXPECT_LE(row.sensor_during, max_ratio * baseline_rate) << row.name << ": " << sensor << " fused too often";
+    if (row.name == "none") continue;
     EXPECT_TRUE(row.reason_seen) << row.name << ": no ERROR with the reason in /diagnostics; last: " << row.message;
     EXPECT_LT(row.recovery, max_recovery) << row.name << ": recovery (NaN: not OK again within " << healthy << " s)";
     if (row.name == "flood") {
