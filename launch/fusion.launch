@@ -18,7 +18,7 @@
   <arg name="gone_after" default="1.0" doc="s: a sensor silent this long is no longer waited for (it rejoins with its next capture)"/>
   <arg name="publish_sensor_markers" default="true" doc="draw each sensor's raw skeleton in fusion/markers"/>
   <arg name="manager" default="" doc="nodelet manager to load into, by a name relative to this namespace; empty: a manager of its own"/>
-  <arg name="max_capture_rate" default="150" doc="Hz; a sensor sending more than three messages per capture at this rate (a flood) is not listened to for 1 s at a time; 0: never. A sensor faster than this, or than 2.5 times the fastest other sensor, is thinned to one capture per instant of the others"/>
+  <arg name="max_capture_rate" default="150" doc="Hz; a sensor sending more than three messages per capture at this rate (a flood) is not listened to for 0.75 s at a time; 0: never. A sensor faster than this, or than 2.5 times the fastest other sensor, is thinned to one capture per instant of the others"/>
   <arg name="clock_tolerance" default="0.25" doc="s, 0.02 to 60 and above sync_window; a sensor whose stamps stray this far from the rig's (stamp minus arrival, against the other sensors' median), go back or are 0 is quarantined on its own: its captures dropped, counted, its diagnostics ERROR with the reason"/>
   <arg name="rejoin_after" default="0.5" doc="s, 0 to 10; a quarantined sensor is fused again after this long of sane stamps"/>
   <arg name="max_joint_distance" default="10.0" doc="m; a sensor's joint farther than this from it is refused"/>

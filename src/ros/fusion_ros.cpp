@@ -78,10 +78,11 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   core::FloodGuardParams flooding;
   const double max_capture_rate = numberParam(pnh_, "max_capture_rate", 150.0);
   flooding.max_rate = 3.0 * max_capture_rate;  // a capture is three messages
-  flooding.pause = 1.0;  // short: a sensor whose flood ended fuses again within 2 s
+  flooding.pause = 0.75;  // short: a sensor whose flood ended fuses again within 2 s
   core::CaptureThinnerParams thinning;
   thinning.max_rate = std::min(max_capture_rate, 10000.0);  // 0: the rig's rate bounds alone
   thinning.instant = grouping.sync_window;
+  thinning.window = 0.25;  // s: a flood that ended is forgotten soon (an Xtion sends 7 captures in it)
   core::SensorClockGuardParams clocks;
   clocks.tolerance = numberParam(pnh_, "clock_tolerance", clocks.tolerance);
   clocks.rejoin_after = numberParam(pnh_, "rejoin_after", clocks.rejoin_after);
@@ -608,7 +609,7 @@ void FusionRos::diagnoseSensor(int sensor, diagnostic_updater::DiagnosticStatusW
   status.add("stamps", clock_guard_->quarantined(sensor) ? "quarantined: " + clock_guard_->reason(sensor) : "sane");
   status.add("captures refused for their stamps (quarantined)", clock_guard_->refused(sensor));
   status.add("times quarantined for its stamps", clock_guard_->quarantines(sensor));
-  status.add("captures per second offered (last 0.5 s)", offered_rate);
+  status.add("captures per second offered (last 0.25 s)", offered_rate);
   status.add("capture rate limit (per second)", thinner_->limit(sensor));
   status.add("captures thinned out (over the rate limit)", thinner_->dropped(sensor));
   status.add("messages per second (last measured)", flood_guard_->lastRate(sensor));

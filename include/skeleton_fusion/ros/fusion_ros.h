@@ -22,7 +22,7 @@
 //   ~publish_sensor_markers (bool) each sensor's raw skeleton in fusion/markers   true
 //   ~debug_image_width (int) px, width of each sensor's tile in fusion/debug_image   160
 //   ~max_capture_rate (double) Hz; a sensor sending more than three messages per capture at
-//                   this rate (a flood) is unsubscribed for 1 s at a time, so that its traffic
+//                   this rate (a flood) is unsubscribed for 0.75 s at a time, so that its traffic
 //                   cannot starve the process's network thread; and a sensor faster than this
 //                   or than 2.5 times the fastest other sensor is thinned at the door to one
 //                   capture per instant of the others (core/capture_thinner.h); 0: never   150
