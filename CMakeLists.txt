@@ -482,11 +482,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_fault_isolation test/ros/fusion_fault_isolation.test
     test/ros/test_fault_isolation.cpp)
   target_link_libraries(test_fault_isolation ${catkin_LIBRARIES} gtest)
+  target_include_directories(test_fault_isolation PRIVATE test/support)  # paced_publishing.h
   add_dependencies(test_fault_isolation ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(test_fusion_under_load test/ros/fusion_under_load.test
     test/ros/test_fusion_under_load.cpp)
   target_link_libraries(test_fusion_under_load ${catkin_LIBRARIES} gtest)
   target_include_directories(test_fusion_under_load SYSTEM PRIVATE ${bond_INCLUDE_DIRS})
+  target_include_directories(test_fusion_under_load PRIVATE test/support)  # paced_publishing.h
   add_dependencies(test_fusion_under_load ${PROJECT_NAME}_generate_messages_cpp)
   # The live calibration on the simulated rig (about 20 s).
   add_rostest_gtest(test_calibrate_live test/ros/calibrate_live.test test/ros/test_calibrate_live.cpp)
@@ -544,7 +546,11 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 
   # Fuzz targets (replayed here; fuzzed by scripts/test --sanitize), then what the sanitizer job
-  # builds: last, as it reads every test registered above.
-  include(test/fuzz/fuzz_targets.cmake)
-  include(test/sanitize/sanitize_checks.cmake)
+  # builds: last, as it reads every test registered above. Test-only targets, never installed:
+  # catkin_lint is told not to look.
+  if(CATKIN_ENABLE_TESTING)
+    #catkin_lint: skip
+    include(test/fuzz/fuzz_targets.cmake)
+    include(test/sanitize/sanitize_checks.cmake)
+  endif()
 endif()

@@ -19,7 +19,7 @@ foreach(fuzz_target bvh rig_config fusion_params conversions)
   set(fuzz_executable fuzz_${fuzz_target})
   if(SKELETON_FUSION_LIBFUZZER)
     add_executable(${fuzz_executable} EXCLUDE_FROM_ALL test/fuzz/${fuzz_executable}.cpp)
-    target_link_options(${fuzz_executable} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${fuzz_executable} -fsanitize=fuzzer)  # libFuzzer's main
     set(fuzz_replay_flags -runs=0)
   else()
     add_executable(${fuzz_executable} EXCLUDE_FROM_ALL test/fuzz/${fuzz_executable}.cpp

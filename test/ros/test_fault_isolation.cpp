@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "skeleton_fusion/SkeletonArray.h"
+#include "paced_publishing.h"
 
 namespace sf = skeleton_fusion;
 
@@ -147,13 +148,7 @@ class FaultyRelay {
       mask_pub_.publish(mask);
       info_pub_.publish(info);
       ++flooded_;
-      next += period;
-      const ros::WallTime now = ros::WallTime::now();
-      if (next > now) {
-        (next - now).sleep();
-      } else if (now - next > ros::WallDuration(0.1)) {
-        next = now;  // behind: no burst to catch up
-      }
+      sf::test::waitForNextTick(&next, period);
     }
   }
 

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "skeleton_fusion/SkeletonArray.h"
+#include "paced_publishing.h"
 
 extern char** environ;
 
@@ -259,13 +260,7 @@ TEST(FusionUnderLoad, NodeletSurvivesAFloodedSensorOnABusyMachine) {
       mask_pub.publish(mask);
       info_pub.publish(info);
       ++flooded;
-      next += period;
-      const ros::WallTime now = ros::WallTime::now();
-      if (next > now) {
-        (next - now).sleep();
-      } else if (now - next > ros::WallDuration(0.1)) {
-        next = now;  // behind: no burst to catch up
-      }
+      sf::test::waitForNextTick(&next, period);
     }
   });
   std::vector<double> window_rates;
