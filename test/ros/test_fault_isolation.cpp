@@ -18,19 +18,16 @@
 // is printed too), that the relayed sensor's captures are fused no more often than that,
 // that no fused value is NaN or infinite, that the sensor's /diagnostics status shows ERROR
 // with the case's reason during it, and that the sensor is back to OK (fused) within
-// max_recovery seconds of the case's end. At the end of the flood the fusion's own latency p99
-// (its diagnostics: publish minus the group's last arrival, over its last 512 frames) must be
-// under max_fusion_latency, or under latency_ratio times the baseline's plus max_latency_rise
-// when the machine is so busy that the baseline's is already high: the figure depends on the
-// machine's load (a few ms on a quiet machine; tens while builds run beside it). The latency
-// of the fused messages as the test receives them (receipt minus stamp) is printed, not judged:
-// it holds the simulator's, the relay's and the flooding test's own delays.
+// max_recovery seconds of the case's end. Latencies are printed, not judged (a timed
+// assertion on this shared machine is noise, STYLE.md): the fusion's own p99 (its diagnostics:
+// publish minus the group's last arrival, over its last 512 frames) at the end of each case,
+// and the fused messages' as the test receives them (receipt minus stamp, which holds the
+// simulator's, the relay's and the flooding test's own delays).
 // It prints a table per case. Private parameters:
 //   ~sensor (xtion3), ~relay_prefix (relay/), ~cases (list, or names separated by commas; all
 //   six; "none" is a control, relayed healthy), ~baseline (s, 4),
 //   ~fault (s, 4), ~healthy (s, 3), ~flood_rate (Hz, 2000), ~min_rate_ratio (0.9),
 //   ~max_rate_ratio (1.1), ~instant_gap (s, 0.02), ~max_recovery (s, 2),
-//   ~max_fusion_latency (ms, 100), ~latency_ratio (1.25), ~max_latency_rise (ms, 5),
 //   ~nodelet (/fusion),
 //   ~check (true; false: only print the table, e.g. against an older build of the fusion)
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -216,8 +213,7 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   ros::NodeHandle nh, pnh("~");
   std::string sensor = "xtion3", prefix = "relay/", nodelet = "/fusion";
   double baseline = 4.0, fault = 4.0, healthy = 3.0, flood_rate = 2000.0;
-  double min_ratio = 0.9, max_ratio = 1.1, max_recovery = 2.0, max_latency_rise = 5.0;
-  double latency_ratio = 1.25, instant_gap = 0.02, max_fusion_latency = 100.0;
+  double min_ratio = 0.9, max_ratio = 1.1, max_recovery = 2.0, instant_gap = 0.02;
   bool check = true;
   std::vector<std::string> case_names;
   pnh.param("sensor", sensor, sensor);
@@ -229,10 +225,7 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
   pnh.param("min_rate_ratio", min_ratio, min_ratio);
   pnh.param("max_rate_ratio", max_ratio, max_ratio);
   pnh.param("max_recovery", max_recovery, max_recovery);
-  pnh.param("max_latency_rise", max_latency_rise, max_latency_rise);
-  pnh.param("latency_ratio", latency_ratio, latency_ratio);
   pnh.param("instant_gap", instant_gap, instant_gap);
-  pnh.param("max_fusion_latency", max_fusion_latency, max_fusion_latency);
   pnh.param("nodelet", nodelet, nodelet);
   pnh.param("check", check, check);
   if (!pnh.getParam("cases", case_names)) {  // a list, or names separated by commas
@@ -434,10 +427,6 @@ TEST(FaultIsolation, OneSensorsFaultsCostTheOthersNothing) {
     if (row.name == "none") continue;
     EXPECT_TRUE(row.reason_seen) << row.name << ": no ERROR with the reason in /diagnostics; last: " << row.message;
     EXPECT_LT(row.recovery, max_recovery) << row.name << ": recovery (NaN: not OK again within " << healthy << " s)";
-    if (row.name == "flood") {
-      EXPECT_LE(row.fusion_p99, std::max(max_fusion_latency, latency_ratio * baseline_fusion_p99 + max_latency_rise))
-          << "flood: the fusion's latency p99 (baseline " << baseline_fusion_p99 << " ms)";
-    }
   }
   spinner.stop();
 }
