@@ -159,8 +159,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!user.has_skeleton) continue;
     for (int joint = 0; joint < sf::core::kJointCount; ++joint) {
       if (!user.skeleton.isValid(joint)) continue;
-      const double distance = (user.skeleton.positions[joint] - sensor).norm();
-      require(std::isfinite(distance), "a kept joint is not finite");
+      require(user.skeleton.positions[joint].allFinite(), "a kept joint is not finite");
+      // stableNorm, as the conversions measure it: with max_joint_distance infinite a joint at
+      // 1e200 m is kept, and norm() would overflow its square to infinity (found by the fuzzer).
+      const double distance = (user.skeleton.positions[joint] - sensor).stableNorm();
       if (capture.max_joint_distance > 0.0 && std::isfinite(capture.max_joint_distance)) {
         require(distance <= capture.max_joint_distance * (1.0 + 1e-9),
                 "joint " + std::to_string(joint) + " kept at " + std::to_string(distance) +
