@@ -196,6 +196,18 @@ FusedError fusedError(const std::string& fused_bag, const Eigen::Isometry3d& con
           sf::test::errorAgainstTruth(fused, movedTruth(truth, convention)).mean};
 }
 
+// The targets: every sensor within 1 degree and 2 cm of its true pose relative to the
+// reference and in the world of the convention; as written (the rig file's world) within 1
+// degree and 2.5 cm, its origin not being the walk's (see Rig3And4...).
+void expectWithinTargets(const Errors& errors, const std::string& what) {
+  EXPECT_LT(errors.worst_relative_angle, 1.0) << what;
+  EXPECT_LT(errors.worst_relative_position, 0.02) << what;
+  EXPECT_LT(errors.worst_angle, 1.0) << what;
+  EXPECT_LT(errors.worst_position, 0.025) << what;
+  EXPECT_LT(errors.worst_convention_angle, 1.0) << what;
+  EXPECT_LT(errors.worst_convention_position, 0.02) << what;
+}
+
 }  // namespace
 
 TEST(CalibrateRig, Rig3And4FromAWalkWithinADegreeAndTwoCentimetres) {
@@ -205,16 +217,11 @@ TEST(CalibrateRig, Rig3And4FromAWalkWithinADegreeAndTwoCentimetres) {
     const std::string bag = simulate(rig, rig_file, {"builtin:walk_circle"}, "", 15.0, 1, &clocks);
     const Errors errors = calibrateAndCompare(rig + " walk_circle 15 s", bag, rig_file, nullptr, clocks);
     EXPECT_LT(errors.worst_clock_offset, 0.005) << rig;
-    EXPECT_LT(errors.worst_relative_angle, 1.0) << rig;
-    EXPECT_LT(errors.worst_relative_position, 0.02) << rig;
     // The world frame is found from the floor and the walk, not from the rig file: its origin
     // is below the centre of the area the torso covered, which in truth is 1.5 cm from the rig
     // file's origin for this walk (it starts at (1, 0) with a weight shift), so the world
     // positions are within 2.5 cm, not 2 (measured: 2.05 cm rig_3, 2.33 cm rig_4).
-    EXPECT_LT(errors.worst_angle, 1.0) << rig;
-    EXPECT_LT(errors.worst_position, 0.025) << rig;
-    EXPECT_LT(errors.worst_convention_angle, 1.0) << rig;
-    EXPECT_LT(errors.worst_convention_position, 0.02) << rig;
+    expectWithinTargets(errors, rig);
   }
 }
 
@@ -226,13 +233,8 @@ TEST(CalibrateRig, TenSensorsOnACircle) {
   const std::string bag = simulate("rig_10", rig_file, {"builtin:walk_circle"}, "", 15.0, 1, &clocks);
   calib::CalibrationResult result;
   const Errors errors = calibrateAndCompare("rig_10_xtion walk_circle 15 s", bag, rig_file, &result, clocks);
-  EXPECT_LT(errors.worst_relative_angle, 1.0);
-  EXPECT_LT(errors.worst_relative_position, 0.02);
-  EXPECT_LT(errors.worst_angle, 1.0);
-  EXPECT_LT(errors.worst_position, 0.025);  // as above: the world's origin is the walk's
+  expectWithinTargets(errors, "rig_10");
   EXPECT_LT(errors.worst_clock_offset, 0.005);
-  EXPECT_LT(errors.worst_convention_angle, 1.0);
-  EXPECT_LT(errors.worst_convention_position, 0.02);
 }
 
 TEST(CalibrateRig, ASecondPersonForPartOfTheTime) {
@@ -251,12 +253,7 @@ people:
   const std::string rig_file = kConfig + "rig_3_xtion.yaml";
   const std::string bag = simulate("two_people", rig_file, {}, scene, 15.0);
   const Errors errors = calibrateAndCompare("rig_3 + experimenter", bag, rig_file);
-  EXPECT_LT(errors.worst_relative_angle, 1.0);
-  EXPECT_LT(errors.worst_relative_position, 0.02);
-  EXPECT_LT(errors.worst_angle, 1.0);
-  EXPECT_LT(errors.worst_position, 0.025);  // as above: the world's origin is the walk's
-  EXPECT_LT(errors.worst_convention_angle, 1.0);
-  EXPECT_LT(errors.worst_convention_position, 0.02);
+  expectWithinTargets(errors, "rig_3 + experimenter");
 }
 
 TEST(CalibrateRig, AClockOffsetIsFoundAndReported) {
