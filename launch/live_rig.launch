@@ -2,7 +2,7 @@
   <!-- A live rig of three Xtions: one driver per sensor (each in a nodelet manager of its own,
        on this host or another), the sensors' poses from the rig file as static TF, and the
        fusion. Hosts must share one clock (chrony or NTP, see the README): the fusion groups
-       captures within sync_window (16.7 ms) of each other. -->
+       captures within the sync window (30 ms at 30 Hz) of each other. -->
   <arg name="rig" default="$(find skeleton_fusion)/config/rig_3_xtion.yaml"
        doc="rig file whose sensor names are xtion1..3: their poses in the world frame (measured)"/>
   <arg name="xtion1_device" default="#1" doc="device_id of xtion1: #n, a serial, an OpenNI2 URI or an .oni file"/>

@@ -12,6 +12,7 @@
 #include "skeleton_fusion/core/debug_overlay.h"
 #include "skeleton_fusion/core/fusion_param_keys.h"
 #include "skeleton_fusion/core/joint_frames.h"
+#include "skeleton_fusion/core/number_text.h"
 #include "skeleton_fusion/ros/conversions.h"
 #include "skeleton_fusion/ros/fusion_params_ros.h"
 #include "skeleton_fusion/ros/param_reading.h"
@@ -82,18 +83,21 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   flooding.pause = 0.75;  // short: a sensor whose flood ended fuses again within 2 s
   core::CaptureThinnerParams thinning;
   thinning.max_rate = std::min(max_capture_rate, 10000.0);  // 0: the rig's rate bounds alone
-  thinning.instant = grouping.sync_window;
+  // One instant for the thinner and the clock guard's step back: the sync window when given,
+  // else half a 30 Hz frame (a flood's copies, a too-fast sensor's captures come far nearer).
+  const double instant = grouping.sync_window > 0.0 ? grouping.sync_window : 1.0 / 60;
+  thinning.instant = instant;
   thinning.window = 0.25;  // s: a flood that ended is forgotten soon (an Xtion sends 7 captures in it)
   core::SensorClockGuardParams clocks;
   clocks.tolerance = numberParam(pnh_, "clock_tolerance", clocks.tolerance);
   clocks.rejoin_after = numberParam(pnh_, "rejoin_after", clocks.rejoin_after);
-  clocks.max_step_back = grouping.sync_window;
+  clocks.max_step_back = instant;
   clocks.live_after = grouping.gone_after;
   clocks.loop_window = grouping.max_jump_back;
-  if (!(clocks.tolerance >= 0.02 && clocks.tolerance <= 60.0) || !(clocks.tolerance > grouping.sync_window)) {
+  if (!(clocks.tolerance >= 0.02 && clocks.tolerance <= 60.0) || !(clocks.tolerance > instant)) {
     throw std::invalid_argument("~clock_tolerance " + std::to_string(clocks.tolerance) +
                                 " s must be in [0.02, 60] and above ~sync_window (" +
-                                std::to_string(grouping.sync_window) + " s)");
+                                std::to_string(instant) + " s)");
   }
   if (!(clocks.rejoin_after >= 0.0 && clocks.rejoin_after <= 10.0)) {
     throw std::invalid_argument("~rejoin_after " + std::to_string(clocks.rejoin_after) +
@@ -175,9 +179,13 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
                                         boost::placeholders::_2));
 
   worker_ = std::thread(&FusionRos::work, this);
-  ROS_INFO_NAMED(name_, "%s: %zu sensors, method %s, window %d, lag %d, sync window %.1f ms, "
-                 "max wait %.0f ms, world frame %s", name_.c_str(), sensor_names_.size(), core::fusionMethodName(params.method).c_str(), params.window,
-           params.lag, 1e3 * grouping.sync_window, 1e3 * grouping.max_wait, world_frame_.c_str());
+  const std::string sync_window = grouping.sync_window > 0.0
+      ? core::numberText(1e3 * grouping.sync_window, 3) + " ms"
+      : "measured (" + core::numberText(100.0 * grouping.period_fraction, 3) + " % of the rig's frame period)";
+  ROS_INFO_NAMED(name_, "%s: %zu sensors, method %s, window %d, lag %d, sync window %s, "
+                 "max wait %.0f ms, world frame %s", name_.c_str(), sensor_names_.size(),
+                 core::fusionMethodName(params.method).c_str(), params.window, params.lag,
+                 sync_window.c_str(), 1e3 * grouping.max_wait, world_frame_.c_str());
 }
 
 FusionRos::~FusionRos() {
@@ -652,6 +660,7 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("latency p50 (ms)", 1e3 * latencies_.percentile(50));
   status.add("latency p99 (ms)", 1e3 * latencies_.percentile(99));
   status.add("latency max (ms)", 1e3 * latencies_.max());
+  status.add("sync window (ms)", 1e3 * grouper_->syncWindow());
   status.add("complete groups", grouping.complete_groups);
   status.add("partial groups", grouping.partial_groups);
   status.add("late captures dropped", grouping.late_frames);

@@ -52,9 +52,11 @@ int main(int argc, char** argv) {
   command_line.text("world-frame", &options.world_frame, "FRAME",
                     "the frame of the fused skeletons");
   command_line.number("sync-window", &options.grouping.sync_window, "S",
-                      tools::Bounds::aboveZero(1.0, "s"),
-                      "captures of one instant lie within this of the first",
-                      "1/60 (half a 30 Hz period)");
+                      tools::Bounds::closed(0.0, 1.0, "s"),
+                      "captures of one instant lie within this of the first; 0: 90 % of the "
+                      "rig's frame period, measured from the stamps (free-running sensors "
+                      "have any phase)",
+                      "0 (measured)");
   command_line.number("max-wait", &options.grouping.max_wait, "S",
                       tools::Bounds::closed(0.0, 10.0, "s"),
                       "bag time a group waits for missing sensors");

@@ -86,9 +86,11 @@ std::vector<Emitted> run(Grouper* grouper, const std::vector<Capture>& captures,
 // What every output must satisfy: stamps strictly increasing (per segment between resets),
 // one member per sensor sorted by sensor, members within the window of the group's stamp
 // (its earliest), frames intact; and every frame added is accounted for exactly once.
+// `window_bound`: the widest the window was (0: the grouper's window now).
 void expectWellFormed(const std::vector<Emitted>& emitted, const Grouper& grouper,
-                      size_t frames_added, int allowed_stamp_decreases = 0) {
-  const double window = grouper.params().sync_window;
+                      size_t frames_added, int allowed_stamp_decreases = 0,
+                      double window_bound = 0.0) {
+  const double window = window_bound > 0.0 ? window_bound : grouper.syncWindow();
   int decreases = 0;
   size_t members = 0;
   for (size_t g = 0; g < emitted.size(); ++g) {
@@ -159,6 +161,110 @@ TEST(FrameGrouper, ThreeSensorsWithPhasesAndClockOffsetsGiveCompleteGroups) {
   EXPECT_EQ(grouper.stats().partial_groups, 0);
   EXPECT_EQ(grouper.stats().late_frames, 0);
   EXPECT_EQ(grouper.stats().replaced_duplicates, 0);
+}
+
+// Free-running sensors capture at any phase of the period. Phases spread over 22 ms (three
+// sensors) or 27 ms (ten) of a 33 ms period all fit the measured window (90 % of the period);
+// the fixed half period splits every instant.
+TEST(FrameGrouper, PhasesAcrossMostOfThePeriodGiveCompleteGroups) {
+  struct Rig {
+    int sensors;
+    double phase_step;  // s between consecutive sensors' phases
+  };
+  for (const Rig rig : {Rig{3, 0.011}, Rig{10, 0.003}}) {
+    SCOPED_TRACE(std::to_string(rig.sensors) + " sensors");
+    const unsigned seed = 7;
+    std::mt19937 random(seed);
+    std::vector<Capture> captures;
+    const int frames = 200;
+    for (int sensor = 0; sensor < rig.sensors; ++sensor) {
+      addSensor(&captures, sensor, frames, kPeriod, sensor * rig.phase_step, 0.0, 0.004, &random);
+    }
+    sortByArrival(&captures);
+    Grouper measured(rig.sensors, Grouper::Params());
+    const std::vector<Emitted> emitted = run(&measured, captures, captures.back().arrival + 0.2);
+    expectWellFormed(emitted, measured, captures.size());
+    EXPECT_NEAR(measured.syncWindow(), 0.9 * kPeriod, 0.001);
+    ASSERT_EQ(emitted.size(), static_cast<size_t>(frames));
+    for (size_t g = 0; g < emitted.size(); ++g) {
+      EXPECT_TRUE(emitted[g].group.complete) << "group " << g;
+      ASSERT_EQ(emitted[g].group.members.size(), static_cast<size_t>(rig.sensors)) << "group " << g;
+      for (const auto& member : emitted[g].group.members) {
+        EXPECT_EQ(member.second.index, static_cast<int>(g));
+      }
+      EXPECT_DOUBLE_EQ(emitted[g].emitted_at, latestArrival(emitted[g].group)) << "group " << g;
+    }
+
+    Grouper::Params half_period;
+    half_period.sync_window = kPeriod / 2;
+    Grouper fixed(rig.sensors, half_period);
+    run(&fixed, captures, captures.back().arrival + 0.2);
+    EXPECT_EQ(fixed.stats().complete_groups, 0) << "the fixed half period splits every instant";
+    EXPECT_GT(fixed.stats().partial_groups, frames * 3 / 2 - 1);  // measured: 300 and 360
+  }
+}
+
+// The window is 90 % of the rig's period, whatever its rate, the lower median of the sensors'
+// (of two, the faster's); a flood's intervals and a pause are no periods.
+TEST(FrameGrouper, MeasuredWindowFollowsTheRigsRateAndIgnoresFloodsAndGaps) {
+  struct Rig {
+    std::vector<double> periods;
+    double window;
+  };
+  for (const Rig& rig : {Rig{{0.05, 0.05, 0.05}, 0.045}, Rig{{kPeriod, kPeriod / 2}, 0.015},
+                         Rig{{kPeriod, kPeriod / 2, kPeriod}, 0.030},
+                         Rig{{kPeriod / 2, kPeriod / 2, 2 * kPeriod, 2 * kPeriod}, 0.015}}) {
+    SCOPED_TRACE(std::to_string(rig.periods.size()) + " sensors, the first at " +
+                 std::to_string(rig.periods[0]) + " s");
+    std::mt19937 random(5);
+    std::vector<Capture> captures;
+    for (size_t sensor = 0; sensor < rig.periods.size(); ++sensor) {
+      addSensor(&captures, static_cast<int>(sensor), static_cast<int>(3.0 / rig.periods[sensor]),
+                rig.periods[sensor], 0.004 * sensor, 0.0, 0.005, &random);
+    }
+    sortByArrival(&captures);
+    Grouper grouper(static_cast<int>(rig.periods.size()), Grouper::Params());
+    const std::vector<Emitted> emitted = run(&grouper, captures, captures.back().arrival + 0.2);
+    expectWellFormed(emitted, grouper, captures.size(), 0, 0.9 * 2 * kPeriod);
+    EXPECT_NEAR(grouper.syncWindow(), rig.window, 0.0005);
+  }
+
+  // Three sensors at 30 Hz; then sensor 2 floods (frames 0.5 ms apart) for 0.1 s, goes silent
+  // for 2 s, and comes back at 30 Hz.
+  std::mt19937 random(9);
+  std::vector<Capture> captures;
+  for (int sensor = 0; sensor < 3; ++sensor) {
+    addSensor(&captures, sensor, 300, kPeriod, 0.003 * sensor, 0.0, 0.005, &random);
+  }
+  captures.erase(std::remove_if(captures.begin(), captures.end(), [](const Capture& capture) {
+                   return capture.sensor == 2 && capture.stamp > 3.0 && capture.stamp < 5.2;
+                 }), captures.end());
+  for (int k = 0; k < 200; ++k) {
+    const double stamp = 3.0 + 0.0005 * k;
+    captures.push_back({2, 1000 + k, stamp, stamp + 0.002});
+  }
+  sortByArrival(&captures);
+  Grouper grouper(3, Grouper::Params());
+  std::vector<Emitted> out;
+  double widest = 0.0, narrowest = 1.0;
+  double previous = captures.front().arrival;
+  for (const Capture& capture : captures) {
+    for (double tick = previous + kTimerStep; tick < capture.arrival; tick += kTimerStep) {
+      collect(&grouper, tick, &out);
+    }
+    previous = capture.arrival;
+    grouper.add(capture.sensor, capture.stamp,
+                TestFrame{capture.sensor, capture.index, capture.stamp, capture.arrival,
+                          std::make_unique<int>(capture.index)},
+                capture.arrival);
+    collect(&grouper, capture.arrival, &out);
+    if (capture.stamp > 0.2) {  // once each sensor has its three intervals
+      widest = std::max(widest, grouper.syncWindow());
+      narrowest = std::min(narrowest, grouper.syncWindow());
+    }
+  }
+  EXPECT_NEAR(widest, 0.9 * kPeriod, 0.0005);
+  EXPECT_NEAR(narrowest, 0.9 * kPeriod, 0.0005);
 }
 
 TEST(FrameGrouper, SilentSensorIsWaitedForThenGoneThenWaitedForAgain) {
@@ -326,9 +432,10 @@ TEST(FrameGrouper, LateFrameIsDroppedAndOrderKept) {
   EXPECT_DOUBLE_EQ(out[1].group.stamp, 0.0333);
 
   add(1, 0.0300, 0.040);  // older than the newest emitted group
-  add(1, 0.0400, 0.041);  // newer, but within its window: it belonged to it
+  add(1, 0.0400, 0.041);  // newer, but within its window: it belonged to it, which had sensor 1's
   add(0, -0.5000, 0.042);  // much older, though not enough for a reset
-  EXPECT_EQ(grouper.stats().late_frames, 3);
+  EXPECT_EQ(grouper.stats().late_frames, 2);
+  EXPECT_EQ(grouper.stats().replaced_duplicates, 1);  // 0.0400: a second frame of sensor 1 there
   EXPECT_EQ(grouper.stats().resets, 0);
   EXPECT_EQ(grouper.openGroups(), 0u);
   EXPECT_EQ(out.size(), 2u);
@@ -343,7 +450,9 @@ TEST(FrameGrouper, LateFrameIsDroppedAndOrderKept) {
 }
 
 TEST(FrameGrouper, FrameOlderThanEmittedIsLateEvenWhenItFitsAnOpenGroup) {
-  Grouper grouper(3, Grouper::Params());
+  Grouper::Params params;
+  params.sync_window = 1.0 / 60;  // fixed: the stamps below are placed against it
+  Grouper grouper(3, params);
   std::vector<Emitted> out;
   auto add = [&](int sensor, double stamp, double arrival) {
     grouper.add(sensor, stamp, TestFrame{sensor, 0, stamp, arrival, std::make_unique<int>(0)},
@@ -490,10 +599,16 @@ TEST(FrameGrouper, ConstructorNamesTheBadValue) {
     }
   };
   Grouper::Params params;
-  params.sync_window = 0.0;
-  expectThrowNaming(3, params, "sync_window");
   params.sync_window = -0.01;
   expectThrowNaming(3, params, "sync_window");
+  params.sync_window = std::numeric_limits<double>::infinity();
+  expectThrowNaming(3, params, "sync_window");
+  params = Grouper::Params();
+  params.period_fraction = 1.0;  // two frames of one sensor would fit a group
+  expectThrowNaming(3, params, "period_fraction");
+  params = Grouper::Params();
+  params.min_period = 0.05;  // above the initial period
+  expectThrowNaming(3, params, "min_period");
   params = Grouper::Params();
   params.max_wait = -0.1;
   expectThrowNaming(3, params, "max_wait");
@@ -576,7 +691,8 @@ TEST(FrameGrouper, RandomRigsKeepTheInvariants) {
     params.max_pending = 1 + random() % 8;
     Grouper grouper(sensors, params);
     const std::vector<Emitted> emitted = run(&grouper, captures, captures.back().arrival + 0.2);
-    expectWellFormed(emitted, grouper, captures.size());
+    // The measured window: 90 % of the initial or of a sensor's period, 15 Hz at the slowest.
+    expectWellFormed(emitted, grouper, captures.size(), 0, params.period_fraction * 2 * kPeriod);
     EXPECT_EQ(grouper.stats().dropped_unpolled, 0);
   }
 }

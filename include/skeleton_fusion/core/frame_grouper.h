@@ -3,8 +3,16 @@
 // synchronizers take 2..9 fixed inputs; this takes any count known at start. ROS-free: stamps
 // and arrival times are double seconds, and the caller pairs each sensor's messages first.
 //
-// Grouping. A group's frames lie within sync_window of its earliest stamp (the group's stamp),
-// so phases plus clock offsets up to the window are tolerated. A frame joins the open group it
+// Grouping. A group's frames lie within the sync window of its earliest stamp (the group's
+// stamp), so phases plus clock offsets up to the window are tolerated. Free-running sensors
+// (Xtions, Kinects: no hardware sync) capture at any phase of the frame period, so the window
+// is by default (sync_window 0) period_fraction of the rig's frame period, measured from the
+// stamps: each sensor's median interval between its recent frames (intervals under min_period,
+// a flood's, or over max_period, a gap's, are no periods), the lower median of those over the
+// sensors (initial_period until a sensor has three intervals). Then any phases fit one group
+// but those of a rig whose sensors' phases leave no gap of (1 - period_fraction) of a period;
+// half a period, a fixed window's usual choice, splits the groups of three sensors out of four
+// at random phases and of nearly every ten-sensor rig. A frame joins the open group it
 // fits whose other frames' mean stamp is nearest, otherwise it opens a group. One frame per
 // sensor per group: when its sensor already has a frame there (a sensor faster than the
 // others), the one nearer the mean stamp of the group's other sensors is kept (in a group of
@@ -20,8 +28,8 @@
 // arrived for gone_after (never-seen sensors count from the first call); from its next frame
 // on it is waited for again; a sensor the caller excludes (setExcluded) is gone until included
 // again. A frame is late (dropped, counted) when its stamp is not after
-// the newest emitted group's, or when it fits no open group and lies within sync_window after
-// that stamp (it belonged to that group). A stamp older than the newest seen by more than
+// the newest emitted group's, or when it fits no open group and lies within the sync window
+// after that stamp (it belonged to that group; a duplicate if its sensor had a frame there). A stamp older than the newest seen by more than
 // max_jump_back (a bag looping) clears everything, then is grouped afresh.
 //
 // Not thread-safe, no threads inside: the caller serialises add(), poll() and reset(). Call
@@ -29,6 +37,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -42,7 +51,11 @@
 namespace skeleton_fusion::core {
 
 struct FrameGrouperParams {
-  double sync_window = 1.0 / 60.0;  // s; half a 30 Hz period
+  double sync_window = 0.0;  // s; 0: period_fraction of the rig's frame period (measured)
+  double period_fraction = 0.9;      // of the period, the measured window (below 1: one frame per sensor)
+  double initial_period = 1.0 / 30;  // s, assumed until the stamps tell
+  double min_period = 1.0 / 200;     // s; a shorter interval between a sensor's frames is a flood's
+  double max_period = 0.5;           // s; a longer one is a gap (frames lost, a sensor paused)
   double max_wait = 0.05;      // s of arrival clock after a group's first frame, then sent partial
   double gone_after = 1.0;     // s of arrival clock; a sensor silent this long is not waited for
   double max_jump_back = 1.0;  // s; a stamp older than the newest seen by more resets
@@ -51,8 +64,14 @@ struct FrameGrouperParams {
   // Empty when usable, else what is wrong, naming the value.
   std::string validationError() const {
     std::ostringstream error;
-    if (!(sync_window > 0.0) || !std::isfinite(sync_window)) {
-      error << "sync_window " << sync_window << " s must be positive";
+    if (!(sync_window >= 0.0) || !std::isfinite(sync_window)) {
+      error << "sync_window " << sync_window << " s must be positive, or 0 for the measured one";
+    } else if (!(period_fraction > 0.0 && period_fraction < 1.0)) {
+      error << "period_fraction " << period_fraction << " must be in (0, 1)";
+    } else if (!(min_period > 0.0 && min_period <= initial_period && initial_period <= max_period &&
+                 std::isfinite(max_period))) {
+      error << "min_period " << min_period << " s, initial_period " << initial_period
+            << " s and max_period " << max_period << " s must be positive and in that order";
     } else if (!(max_wait >= 0.0) || !std::isfinite(max_wait)) {
       error << "max_wait " << max_wait << " s must not be negative";
     } else if (!(gone_after > 0.0) || !std::isfinite(gone_after)) {
@@ -99,7 +118,10 @@ class FrameGrouper {
     const std::string error = params.validationError();
     if (!error.empty()) throw std::invalid_argument("FrameGrouper: " + error);
     sensors_.resize(sensor_count);
+    periods_.resize(sensor_count);
     excluded_.assign(sensor_count, false);
+    in_last_emitted_.assign(sensor_count, false);
+    measured_window_ = params.period_fraction * params.initial_period;
   }
 
   // Adds one sensor's frame with its capture stamp; `arrival` is when it arrived, on the clock
@@ -115,6 +137,7 @@ class FrameGrouper {
       ++stats_.resets;
     }
     startClock(arrival);
+    measurePeriod(sensor, stamp);
     sensors_[sensor].seen = true;
     sensors_[sensor].last_arrival = arrival;
     newest_stamp_ = has_newest_stamp_ ? std::max(newest_stamp_, stamp) : stamp;
@@ -152,6 +175,8 @@ class FrameGrouper {
 
   int sensorCount() const { return sensor_count_; }
   const Params& params() const { return params_; }
+  // s; the window frames are grouped within now: sync_window, or the measured one.
+  double syncWindow() const { return params_.sync_window > 0.0 ? params_.sync_window : measured_window_; }
   size_t openGroups() const { return open_.size(); }
   size_t readyGroups() const { return ready_.size(); }
   bool isGone(int sensor, double now) const {
@@ -168,6 +193,13 @@ class FrameGrouper {
   struct SensorState {
     bool seen = false;
     double last_arrival = 0.0;
+  };
+  static constexpr int kPeriodIntervals = 9;  // a sensor's recent intervals, for its period
+  struct SensorPeriod {  // kept through reset(): a bag loop does not change the rig's rate
+    bool has_stamp = false;
+    double last_stamp = 0.0;
+    std::array<double, kPeriodIntervals> intervals{};
+    int count = 0, next = 0;
   };
   struct Member {
     int sensor;
@@ -199,9 +231,40 @@ class FrameGrouper {
     open_.clear();
     ready_.clear();
     sensors_.assign(sensor_count_, SensorState());
+    for (SensorPeriod& period : periods_) period.has_stamp = false;
     clock_started_ = false;
     has_newest_stamp_ = false;
     has_emitted_ = false;
+  }
+
+  // Notes the interval since the sensor's newest frame and measures the window again.
+  void measurePeriod(int sensor, double stamp) {
+    SensorPeriod& own = periods_[sensor];
+    if (own.has_stamp) {
+      const double interval = stamp - own.last_stamp;
+      if (interval >= params_.min_period && interval <= params_.max_period) {
+        own.intervals[own.next] = interval;
+        own.next = (own.next + 1) % kPeriodIntervals;
+        own.count = std::min(own.count + 1, kPeriodIntervals);
+      }
+    }
+    if (!own.has_stamp || stamp > own.last_stamp) own.last_stamp = stamp;
+    own.has_stamp = true;
+    if (params_.sync_window > 0.0) return;
+    std::vector<double> sensor_periods;
+    for (const SensorPeriod& period : periods_) {
+      if (period.count < 3) continue;
+      std::array<double, kPeriodIntervals> sorted = period.intervals;
+      std::sort(sorted.begin(), sorted.begin() + period.count);
+      sensor_periods.push_back(sorted[period.count / 2]);
+    }
+    double rig_period = params_.initial_period;
+    if (!sensor_periods.empty()) {
+      // The lower median: with two sensors, the faster, whose frames each have a partner.
+      std::sort(sensor_periods.begin(), sensor_periods.end());
+      rig_period = sensor_periods[(sensor_periods.size() - 1) / 2];
+    }
+    measured_window_ = params_.period_fraction * rig_period;
   }
 
   void startClock(double time) {
@@ -224,10 +287,10 @@ class FrameGrouper {
     }
     if (others == 0) {  // a group of this sensor alone: compare with its frame
       *distance = std::abs(stamp - group.members.front().stamp);
-      return *distance <= params_.sync_window;
+      return *distance <= syncWindow();
     }
     *distance = std::abs(stamp - sum / others);
-    return high - low <= params_.sync_window;
+    return high - low <= syncWindow();
   }
 
   // `excluded`: the group a newer duplicate lost in, not to be tried again.
@@ -247,8 +310,10 @@ class FrameGrouper {
       }
     }
     if (best == nullptr) {
-      if (has_emitted_ && stamp <= last_emitted_stamp_ + params_.sync_window) {
-        ++stats_.late_frames;  // it belonged to the group already emitted
+      if (has_emitted_ && stamp <= last_emitted_stamp_ + syncWindow()) {
+        // It belonged to the group already emitted: a second frame of its sensor there (a
+        // sensor faster than the others) is a duplicate, else it came late.
+        ++(in_last_emitted_[sensor] ? stats_.replaced_duplicates : stats_.late_frames);
         return;
       }
       OpenGroup group{next_id_++, arrival, {}};
@@ -311,7 +376,7 @@ class FrameGrouper {
         high = std::max(high, member.stamp);
       }
     }
-    return high - low <= params_.sync_window;
+    return high - low <= syncWindow();
   }
 
   void sortOpen() {
@@ -355,6 +420,8 @@ class FrameGrouper {
     ++(group.complete ? stats_.complete_groups : stats_.partial_groups);
     has_emitted_ = true;
     last_emitted_stamp_ = group.stamp;
+    in_last_emitted_.assign(sensor_count_, false);
+    for (const auto& member : group.members) in_last_emitted_[member.first] = true;
     open_.erase(open_.begin());
     return group;
   }
@@ -363,6 +430,8 @@ class FrameGrouper {
   Params params_;
   Stats stats_;
   std::vector<SensorState> sensors_;
+  std::vector<SensorPeriod> periods_;
+  double measured_window_ = 0.0;  // s, period_fraction of the measured rig period
   std::vector<bool> excluded_;  // by setExcluded()
   std::vector<OpenGroup> open_;  // sorted by earliest stamp, all after last_emitted_stamp_
   std::deque<Group> ready_;      // emitted by add() (overflow), awaiting poll(); bounded too
@@ -373,6 +442,7 @@ class FrameGrouper {
   double newest_stamp_ = 0.0;
   bool has_emitted_ = false;
   double last_emitted_stamp_ = 0.0;
+  std::vector<bool> in_last_emitted_;  // by sensor: a member of the newest emitted group
 };
 
 }  // namespace skeleton_fusion::core

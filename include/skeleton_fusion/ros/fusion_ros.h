@@ -16,7 +16,9 @@
 //                   until its first user_mask arrives (and paired exactly from then on)   []
 //   ~world_frame    (string) frame of the fused output (a leading / is dropped)   world
 //   ~tf_prefix      (string) prefix of the per-joint TF frames     fused/
-//   ~sync_window    (double) s, captures of one instant lie within this   1/60
+//   ~sync_window    (double) s, captures of one instant lie within this; 0: 90 % of the rig's
+//                   frame period, measured from the stamps (free-running sensors have any
+//                   phase; core/frame_grouper.h)   0
 //   ~max_wait       (double) s, a group is fused at most this long after its first capture  0.05
 //   ~gone_after     (double) s, a sensor silent this long is not waited for   1.0
 //   ~publish_sensor_markers (bool) each sensor's raw skeleton in fusion/markers   true
