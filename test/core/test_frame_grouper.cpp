@@ -540,6 +540,37 @@ TEST(FrameGrouper, BagLoopResetsAndGroupingResumes) {
   }
 }
 
+// A flooding sensor's copies (stamped 0.5 ms apart, as a relay gone wrong republishes its
+// latest capture) come before the instant's last frame: they are duplicates, and the instant
+// stays whole. Placed again as the sensor's next instant, a copy drew that last frame (nearer
+// its stamp than the group's mean) into a group of its own: two partial groups per instant.
+TEST(FrameGrouper, FloodCopiesWithinAnInstantDoNotSplitIt) {
+  std::vector<Capture> captures;
+  const int frames = 100;
+  for (int k = 0; k < frames; ++k) {
+    const double t = k * kPeriod;
+    captures.push_back({0, k, t, t + 0.003});
+    captures.push_back({2, k, t + 0.010, t + 0.0130});
+    for (int copy = 1; copy <= 3; ++copy) {
+      captures.push_back({2, 1000 + 3 * k + copy, t + 0.010 + 0.0005 * copy, t + 0.0130 + 0.0005 * copy});
+    }
+    captures.push_back({1, k, t + 0.014, t + 0.020});
+  }
+  sortByArrival(&captures);
+  Grouper grouper(3, Grouper::Params());
+  const std::vector<Emitted> emitted = run(&grouper, captures, captures.back().arrival + 0.2);
+  expectWellFormed(emitted, grouper, captures.size());
+  ASSERT_EQ(emitted.size(), static_cast<size_t>(frames));
+  for (size_t g = 0; g < emitted.size(); ++g) {
+    const Grouper::Group& group = emitted[g].group;
+    EXPECT_TRUE(group.complete) << "group " << g;
+    ASSERT_EQ(group.members.size(), 3u) << "group " << g;
+    EXPECT_EQ(group.members[2].second.index, static_cast<int>(g)) << "the first of the copies is kept";
+  }
+  EXPECT_EQ(grouper.stats().replaced_duplicates, 3 * frames);
+  EXPECT_EQ(grouper.stats().partial_groups, 0);
+}
+
 TEST(FrameGrouper, FloodOfOneSensorKeepsMemoryBounded) {
   Grouper::Params params;
   const int frames = 10000;

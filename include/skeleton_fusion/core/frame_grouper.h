@@ -16,9 +16,9 @@
 // fits whose other frames' mean stamp is nearest, otherwise it opens a group. One frame per
 // sensor per group: when its sensor already has a frame there (a sensor faster than the
 // others), the one nearer the mean stamp of the group's other sensors is kept (in a group of
-// that sensor alone, the one held). The loser, if the older of the two, is dropped
-// (replaced_duplicates); if newer it is placed again, outside that group, since it may be the
-// next instant's. A faster sensor's in-between frame that arrives before any frame it could
+// that sensor alone, the one held). The loser, if the older of the two or newer by less than
+// min_period (a flood's copy), is dropped (replaced_duplicates); if newer by more it is placed
+// again, outside that group, since it may be the next instant's. A faster sensor's in-between frame that arrives before any frame it could
 // pair with therefore comes out as a partial group of that sensor alone.
 //
 // Emission, in strictly increasing stamp order: the oldest open group goes out when it is
@@ -338,12 +338,14 @@ class FrameGrouper {
       std::swap(held->stamp, stamp);
       std::swap(held->frame, frame);
     }
-    // (stamp, frame) is now the loser.
-    const bool loser_is_newer = stamp > held->stamp;
+    // (stamp, frame) is now the loser. A newer one may be its sensor's next instant (a sensor
+    // faster than the others), unless it follows the held frame by less than any sensor's
+    // period (a flood's copy, which would split the instant's other frames among the two).
+    const bool next_instant = stamp - held->stamp >= params_.min_period;
     const long lost_in = best->id;
     if (swapped) mergeInto(lost_in);  // invalidates best and held
     sortOpen();
-    if (loser_is_newer && excluded == kNoGroup) {
+    if (next_instant && excluded == kNoGroup) {
       place(sensor, stamp, std::move(frame), arrival, lost_in);
     } else {
       ++stats_.replaced_duplicates;
