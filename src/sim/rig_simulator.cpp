@@ -47,6 +47,10 @@ RigSimulator::RigSimulator(const RigConfig& rig, const NiteErrorParams& errors,
     duration_ = std::max(duration_, person.stop());
   }
   if (rig_.sensors.empty()) throw std::invalid_argument("RigSimulator: the rig has no sensor");
+  if (!(options.phase_max >= 0.0 && options.phase_max <= 1.0)) {
+    throw std::invalid_argument("RigSimulator: phase_max " + std::to_string(options.phase_max) +
+                                " s must be in [0, 1]");
+  }
   std::uniform_real_distribution<double> phase(0.0, options.phase_max);
   for (size_t k = 0; k < rig_.sensors.size(); ++k) {
     const SensorConfig& sensor = rig_.sensors[k];

@@ -56,6 +56,7 @@ RigSimulator makeSimulator(const SimulationSpec& spec) {
   SimulatorOptions options;
   options.seed = spec.seed;
   options.depth_images = spec.depth_images;
+  options.phase_max = spec.phase_spread;
   options.scene_name = scene.name;
   return RigSimulator(rig, loadNiteErrorParams(spec.errors_file), std::move(people), options);
 }

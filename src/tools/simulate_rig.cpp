@@ -1,6 +1,6 @@
 // simulate_rig: writes the bag a real multi-Xtion rig would record, as fast as it can.
 //   rosrun skeleton_fusion simulate_rig --output OUT.bag [--rig FILE] [--motion builtin:NAME|FILE.bvh]
-//        [--seed N] [--duration S] [--errors FILE] [--depth] [--rate HZ] [--mocap-rate HZ]
+//        [--seed N] [--duration S] [--errors FILE] [--depth] [--rate HZ] [--phase-spread S] [--mocap-rate HZ]
 //        [--no-compression] [--bvh-map FILE] [--bvh-scale M_PER_UNIT]
 //        [--bvh-positions auto|absolute|relative] [--no-centre] [--no-tpose-skip]
 // `--name VALUE` or `--name=VALUE`; --help lists every option with its default and bounds
@@ -45,6 +45,11 @@ int main(int argc, char** argv) {
   command_line.number("rate", &options.simulation.rate, "HZ",
                       tools::Bounds::aboveZero(kMaxSensorRate, "Hz"),
                       "every sensor's rate (20: the paper's)", "each sensor's in the rig file");
+  command_line.number("phase-spread", &options.simulation.phase_spread, "S",
+                      tools::Bounds::closed(0.0, 1.0, "s"),
+                      "each sensor's capture phase is uniform in [0, S): free-running sensors "
+                      "have any phase of the frame period (1/30 s at 30 Hz); 0: all in step",
+                      "0.01");
   command_line.number("mocap-rate", &options.mocap_rate, "HZ",
                       tools::Bounds::aboveZero(kMaxMocapRate, "Hz"), "rate of /mocap/skeletons");
   command_line.flag("no-compression", &options.compress,

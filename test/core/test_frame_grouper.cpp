@@ -164,14 +164,15 @@ TEST(FrameGrouper, ThreeSensorsWithPhasesAndClockOffsetsGiveCompleteGroups) {
 }
 
 // Free-running sensors capture at any phase of the period. Phases spread over 22 ms (three
-// sensors) or 27 ms (ten) of a 33 ms period all fit the measured window (90 % of the period);
-// the fixed half period splits every instant.
+// sensors) or 27 ms (ten) of a 33 ms period all fit the measured window (the phases' arc plus
+// 4 ms, at most 90 % of the period); the fixed half period splits every instant.
 TEST(FrameGrouper, PhasesAcrossMostOfThePeriodGiveCompleteGroups) {
   struct Rig {
     int sensors;
     double phase_step;  // s between consecutive sensors' phases
+    double window;      // s, expected
   };
-  for (const Rig rig : {Rig{3, 0.011}, Rig{10, 0.003}}) {
+  for (const Rig rig : {Rig{3, 0.011, 0.022 + 0.004}, Rig{10, 0.003, 0.9 * kPeriod}}) {
     SCOPED_TRACE(std::to_string(rig.sensors) + " sensors");
     const unsigned seed = 7;
     std::mt19937 random(seed);
@@ -184,7 +185,7 @@ TEST(FrameGrouper, PhasesAcrossMostOfThePeriodGiveCompleteGroups) {
     Grouper measured(rig.sensors, Grouper::Params());
     const std::vector<Emitted> emitted = run(&measured, captures, captures.back().arrival + 0.2);
     expectWellFormed(emitted, measured, captures.size());
-    EXPECT_NEAR(measured.syncWindow(), 0.9 * kPeriod, 0.001);
+    EXPECT_NEAR(measured.syncWindow(), rig.window, 0.001);
     ASSERT_EQ(emitted.size(), static_cast<size_t>(frames));
     for (size_t g = 0; g < emitted.size(); ++g) {
       EXPECT_TRUE(emitted[g].group.complete) << "group " << g;
@@ -204,33 +205,65 @@ TEST(FrameGrouper, PhasesAcrossMostOfThePeriodGiveCompleteGroups) {
   }
 }
 
-// The window is 90 % of the rig's period, whatever its rate, the lower median of the sensors'
-// (of two, the faster's); a flood's intervals and a pause are no periods.
+// Phases 0, 5 and 25 ms: the tightest grouping is each sensor 2's frame with the next frames of
+// sensors 0 and 1 (13.3 ms apart), not the frames of one period's count (25 ms apart), which
+// a window of 90 % of the period would allow and the first frames would set.
+TEST(FrameGrouper, GroupsAreTheTightestThePhasesAllow) {
+  std::mt19937 random(4);
+  std::vector<Capture> captures;
+  const int frames = 200;
+  const double phases[] = {0.0, 0.005, 0.025};
+  for (int sensor = 0; sensor < 3; ++sensor) {
+    addSensor(&captures, sensor, frames, kPeriod, phases[sensor], 0.0, 0.004, &random);
+  }
+  sortByArrival(&captures);
+  Grouper grouper(3, Grouper::Params());
+  const std::vector<Emitted> emitted = run(&grouper, captures, captures.back().arrival + 0.2);
+  expectWellFormed(emitted, grouper, captures.size());
+  EXPECT_NEAR(grouper.syncWindow(), kPeriod - 0.020 + 0.004, 0.001);
+  // The first instant goes out partial, the last sensor 2's frame alone: 201 groups.
+  ASSERT_EQ(emitted.size(), static_cast<size_t>(frames + 1));
+  for (size_t g = 1; g + 1 < emitted.size(); ++g) {
+    const Grouper::Group& group = emitted[g].group;
+    EXPECT_TRUE(group.complete) << "group " << g;
+    ASSERT_EQ(group.members.size(), 3u) << "group " << g;
+    EXPECT_EQ(group.members[0].second.index, static_cast<int>(g));      // sensor 0's next frame
+    EXPECT_EQ(group.members[2].second.index, static_cast<int>(g) - 1);  // with sensor 2's
+    EXPECT_NEAR(group.members[1].second.stamp - group.stamp, kPeriod - 0.020, 0.001) << "group " << g;
+  }
+}
+
+// The window's cap follows the rig's rate (the lower median of the sensors' periods: of two,
+// the faster's), and its arc the phases modulo that period; a flood's intervals and a pause
+// are no periods.
 TEST(FrameGrouper, MeasuredWindowFollowsTheRigsRateAndIgnoresFloodsAndGaps) {
   struct Rig {
-    std::vector<double> periods;
-    double window;
+    std::vector<double> periods, phases;
+    double window;  // s, expected
   };
-  for (const Rig& rig : {Rig{{0.05, 0.05, 0.05}, 0.045}, Rig{{kPeriod, kPeriod / 2}, 0.015},
-                         Rig{{kPeriod, kPeriod / 2, kPeriod}, 0.030},
-                         Rig{{kPeriod / 2, kPeriod / 2, 2 * kPeriod, 2 * kPeriod}, 0.015}}) {
+  const std::vector<double> twenty_hertz(10, 0.05), every_5ms = {0.0,   0.005, 0.010, 0.015, 0.020,
+                                                                  0.025, 0.030, 0.035, 0.040, 0.045};
+  for (const Rig& rig : {Rig{twenty_hertz, every_5ms, 0.9 * 0.05},  // the arc (45 ms) + 4 ms, capped
+                         Rig{{kPeriod, kPeriod / 2}, {0.0, 0.005}, 0.005 + 0.004},
+                         Rig{{kPeriod / 2, kPeriod / 2, 2 * kPeriod, 2 * kPeriod},
+                             {0.0, 0.002, 0.004, 0.006}, 0.006 + 0.004}}) {
     SCOPED_TRACE(std::to_string(rig.periods.size()) + " sensors, the first at " +
                  std::to_string(rig.periods[0]) + " s");
     std::mt19937 random(5);
     std::vector<Capture> captures;
     for (size_t sensor = 0; sensor < rig.periods.size(); ++sensor) {
       addSensor(&captures, static_cast<int>(sensor), static_cast<int>(3.0 / rig.periods[sensor]),
-                rig.periods[sensor], 0.004 * sensor, 0.0, 0.005, &random);
+                rig.periods[sensor], rig.phases[sensor], 0.0, 0.005, &random);
     }
     sortByArrival(&captures);
     Grouper grouper(static_cast<int>(rig.periods.size()), Grouper::Params());
     const std::vector<Emitted> emitted = run(&grouper, captures, captures.back().arrival + 0.2);
     expectWellFormed(emitted, grouper, captures.size(), 0, 0.9 * 2 * kPeriod);
-    EXPECT_NEAR(grouper.syncWindow(), rig.window, 0.0005);
+    EXPECT_NEAR(grouper.syncWindow(), rig.window, 0.0008);
   }
 
-  // Three sensors at 30 Hz; then sensor 2 floods (frames 0.5 ms apart) for 0.1 s, goes silent
-  // for 2 s, and comes back at 30 Hz.
+  // Three sensors at 30 Hz, phases 0, 3 and 6 ms; then sensor 2 floods (frames 0.5 ms apart)
+  // for 0.1 s, goes silent for 2 s, and comes back at 30 Hz.
   std::mt19937 random(9);
   std::vector<Capture> captures;
   for (int sensor = 0; sensor < 3; ++sensor) {
@@ -263,8 +296,12 @@ TEST(FrameGrouper, MeasuredWindowFollowsTheRigsRateAndIgnoresFloodsAndGaps) {
       narrowest = std::min(narrowest, grouper.syncWindow());
     }
   }
-  EXPECT_NEAR(widest, 0.9 * kPeriod, 0.0005);
-  EXPECT_NEAR(narrowest, 0.9 * kPeriod, 0.0005);
+  // The flood's stamps sweep every phase (a wider window for a while), but its intervals never
+  // make a period: the window is never below the arc of sensors 0 and 1 (sensor 2 silent),
+  // nor above 90 % of 1/30 s.
+  EXPECT_GT(narrowest, 0.003 + 0.004 - 0.0008);
+  EXPECT_LT(widest, 0.9 * kPeriod + 0.0005);
+  EXPECT_NEAR(grouper.syncWindow(), 0.006 + 0.004, 0.0008) << "after the flood and the pause";
 }
 
 TEST(FrameGrouper, SilentSensorIsWaitedForThenGoneThenWaitedForAgain) {

@@ -6,13 +6,19 @@
 // Grouping. A group's frames lie within the sync window of its earliest stamp (the group's
 // stamp), so phases plus clock offsets up to the window are tolerated. Free-running sensors
 // (Xtions, Kinects: no hardware sync) capture at any phase of the frame period, so the window
-// is by default (sync_window 0) period_fraction of the rig's frame period, measured from the
-// stamps: each sensor's median interval between its recent frames (intervals under min_period,
-// a flood's, or over max_period, a gap's, are no periods), the lower median of those over the
-// sensors (initial_period until a sensor has three intervals). Then any phases fit one group
-// but those of a rig whose sensors' phases leave no gap of (1 - period_fraction) of a period;
-// half a period, a fixed window's usual choice, splits the groups of three sensors out of four
-// at random phases and of nearly every ten-sensor rig. A frame joins the open group it
+// is by default (sync_window 0) measured from the stamps:
+//  * the rig's period: each sensor's median interval between its recent frames (intervals
+//    under min_period, a flood's, or over max_period, a gap's, are no periods), the lower
+//    median of those over the sensors (initial_period until a sensor has three intervals);
+//  * the phases' arc: the shortest arc of the period that holds every sensor's newest stamp
+//    (modulo the period; sensors heard within max_period of the newest stamp);
+//  * the window: the arc plus phase_margin (for the stamps' jitter), at most period_fraction of
+//    the period.
+// So the frames of one instant always fit one group, and the group is the tightest the phases
+// allow: sensors at phases 0, 5 and 25 ms are grouped 25, 33, 38 ms (13 ms apart, the next
+// frames of the first two), not 0, 5, 25. (A fixed window of half a period, the usual choice,
+// splits the groups of three sensors out of four at random phases and of nearly every
+// ten-sensor rig: no arc of half a period holds their phases.) A frame joins the open group it
 // fits whose other frames' mean stamp is nearest, otherwise it opens a group. One frame per
 // sensor per group: when its sensor already has a frame there (a sensor faster than the
 // others), the one nearer the mean stamp of the group's other sensors is kept (in a group of
@@ -51,8 +57,9 @@
 namespace skeleton_fusion::core {
 
 struct FrameGrouperParams {
-  double sync_window = 0.0;  // s; 0: period_fraction of the rig's frame period (measured)
-  double period_fraction = 0.9;      // of the period, the measured window (below 1: one frame per sensor)
+  double sync_window = 0.0;  // s; 0: measured (the phases' arc plus phase_margin, see above)
+  double phase_margin = 0.004;       // s, added to the phases' arc (stamp jitter)
+  double period_fraction = 0.9;      // of the period, the widest measured window (below 1: one frame per sensor)
   double initial_period = 1.0 / 30;  // s, assumed until the stamps tell
   double min_period = 1.0 / 200;     // s; a shorter interval between a sensor's frames is a flood's
   double max_period = 0.5;           // s; a longer one is a gap (frames lost, a sensor paused)
@@ -66,6 +73,8 @@ struct FrameGrouperParams {
     std::ostringstream error;
     if (!(sync_window >= 0.0) || !std::isfinite(sync_window)) {
       error << "sync_window " << sync_window << " s must be positive, or 0 for the measured one";
+    } else if (!(phase_margin >= 0.0 && phase_margin <= 1.0)) {
+      error << "phase_margin " << phase_margin << " s must be in [0, 1]";
     } else if (!(period_fraction > 0.0 && period_fraction < 1.0)) {
       error << "period_fraction " << period_fraction << " must be in (0, 1)";
     } else if (!(min_period > 0.0 && min_period <= initial_period && initial_period <= max_period &&
@@ -137,11 +146,11 @@ class FrameGrouper {
       ++stats_.resets;
     }
     startClock(arrival);
-    measurePeriod(sensor, stamp);
     sensors_[sensor].seen = true;
     sensors_[sensor].last_arrival = arrival;
     newest_stamp_ = has_newest_stamp_ ? std::max(newest_stamp_, stamp) : stamp;
     has_newest_stamp_ = true;
+    measureWindow(sensor, stamp);
     size_t unpolled = ready_.size();  // emitted before this call and not collected since
     place(sensor, stamp, std::move(frame), arrival, kNoGroup);
     for (; unpolled > 0 && ready_.size() > params_.max_pending; --unpolled) {
@@ -238,7 +247,7 @@ class FrameGrouper {
   }
 
   // Notes the interval since the sensor's newest frame and measures the window again.
-  void measurePeriod(int sensor, double stamp) {
+  void measureWindow(int sensor, double stamp) {
     SensorPeriod& own = periods_[sensor];
     if (own.has_stamp) {
       const double interval = stamp - own.last_stamp;
@@ -264,7 +273,26 @@ class FrameGrouper {
       std::sort(sensor_periods.begin(), sensor_periods.end());
       rig_period = sensor_periods[(sensor_periods.size() - 1) / 2];
     }
-    measured_window_ = params_.period_fraction * rig_period;
+    measured_window_ = std::min(params_.period_fraction * rig_period,
+                                phasesArc(rig_period) + params_.phase_margin);
+  }
+
+  // The shortest arc of `period` holding the phases of the sensors heard lately (their newest
+  // stamps modulo the period): the period less the widest gap between consecutive phases.
+  double phasesArc(double period) const {
+    std::vector<double> phases;
+    for (const SensorPeriod& sensor : periods_) {
+      if (!sensor.has_stamp || sensor.last_stamp < newest_stamp_ - params_.max_period) continue;
+      const double phase = std::fmod(sensor.last_stamp, period);
+      phases.push_back(phase < 0.0 ? phase + period : phase);
+    }
+    if (phases.size() < 2) return 0.0;
+    std::sort(phases.begin(), phases.end());
+    double widest_gap = phases.front() + period - phases.back();
+    for (size_t k = 1; k < phases.size(); ++k) {
+      widest_gap = std::max(widest_gap, phases[k] - phases[k - 1]);
+    }
+    return period - widest_gap;
   }
 
   void startClock(double time) {
@@ -433,7 +461,7 @@ class FrameGrouper {
   Stats stats_;
   std::vector<SensorState> sensors_;
   std::vector<SensorPeriod> periods_;
-  double measured_window_ = 0.0;  // s, period_fraction of the measured rig period
+  double measured_window_ = 0.0;  // s, the measured window (see above)
   std::vector<bool> excluded_;  // by setExcluded()
   std::vector<OpenGroup> open_;  // sorted by earliest stamp, all after last_emitted_stamp_
   std::deque<Group> ready_;      // emitted by add() (overflow), awaiting poll(); bounded too

@@ -21,6 +21,7 @@ struct SimulationSpec {
   double duration = 0.0;                // s; 0 = the motion's own. A scene: cut to this
   double rate = 0.0;                    // Hz; above 0 replaces every sensor's rate (20: the paper's)
   bool depth_images = false;
+  double phase_spread = 0.010;          // s; each sensor's capture phase is uniform in [0, this)
   // Sensors that publish skeletons only (no user_mask, no camera_info), by name; "all": every
   // sensor. Added to those the rig file gives `masks: false`.
   std::vector<std::string> sensors_without_masks;
