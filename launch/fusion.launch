@@ -13,7 +13,7 @@
   <arg name="frame_prefix" default="" doc="prefix of every TF frame of this rig, e.g. rigA/ (world_frame and tf_prefix follow it); empty: none"/>
   <arg name="world_frame" default="world" doc="frame of the fused output (after frame_prefix)"/>
   <arg name="tf_prefix" default="fused/" doc="prefix of the per-joint TF frames (after frame_prefix)"/>
-  <arg name="sync_window" default="0" doc="s: captures of one instant lie within this; 0: 90 % of the rig's frame period, measured from the stamps (30 ms at 30 Hz), since free-running sensors capture at any phase"/>
+  <arg name="sync_window" default="0" doc="s: captures of one instant lie within this; 0: measured from the stamps, the arc of the frame period that holds the sensors' phases plus 4 ms, at most 90 % of the period (30 ms at 30 Hz), since free-running sensors capture at any phase"/>
   <arg name="max_wait" default="0.05" doc="s: a group is fused at most this long after its first capture arrived"/>
   <arg name="gone_after" default="1.0" doc="s: a sensor silent this long is no longer waited for (it rejoins with its next capture)"/>
   <arg name="publish_sensor_markers" default="true" doc="draw each sensor's raw skeleton in fusion/markers"/>

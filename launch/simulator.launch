@@ -13,6 +13,7 @@
        doc="several people instead of motion: a scene file, or NAME for config/scene_NAME.yaml (two_people_crossing, experimenter_walks_in, three_people); empty: motion"/>
   <arg name="seed" default="1" doc="random seed of the sensors' errors"/>
   <arg name="rate" default="0" doc="rate of every sensor in Hz; 0 keeps the rig file's (30), 20 is the paper's"/>
+  <arg name="phase_spread" default="0.01" doc="s, 0 to 1: each sensor's capture phase is uniform in [0, this); free-running sensors have any phase of the frame period (0.0333 at 30 Hz)"/>
   <arg name="depth" default="false" doc="also publish each sensor's depth/image_raw (16UC1, mm) and depth/camera_info"/>
   <arg name="sensors_without_masks" default="[]"
        doc="sensors that publish skeletons only (no user_mask, no camera_info), as a Kinect under its own tracker: a YAML list of names, or [all]"/>
@@ -40,6 +41,7 @@
     <param name="scene" value="$(arg scene)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="rate" value="$(arg rate)"/>
+    <param name="phase_spread" value="$(arg phase_spread)"/>
     <param name="depth" value="$(arg depth)"/>
     <rosparam param="sensors_without_masks" subst_value="true">$(arg sensors_without_masks)</rosparam>
     <param name="loop" value="$(arg loop)"/>

@@ -73,9 +73,9 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   tf_prefix_ = withoutLeadingSlash(stringParam(pnh_, "tf_prefix", "fused/"));
   pnh_.param("publish_sensor_markers", publish_sensor_markers_, true);
   core::FrameGrouper<SensorFrame>::Params grouping;
-  grouping.sync_window = numberParam(pnh_, "sync_window", grouping.sync_window);
-  grouping.max_wait = numberParam(pnh_, "max_wait", grouping.max_wait);
-  grouping.gone_after = numberParam(pnh_, "gone_after", grouping.gone_after);
+  grouping.sync_window = numberParam(pnh_, "sync_window", grouping.sync_window, 0.0, 1.0, "s");
+  grouping.max_wait = numberParam(pnh_, "max_wait", grouping.max_wait, 0.0, 10.0, "s");
+  grouping.gone_after = numberParam(pnh_, "gone_after", grouping.gone_after, 0.01, 60.0, "s");
   debug_image_width_ = integerParam(pnh_, "debug_image_width", 160, 16, 640);
   core::FloodGuardParams flooding;
   const double max_capture_rate = numberParam(pnh_, "max_capture_rate", 150.0);
@@ -181,7 +181,9 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   worker_ = std::thread(&FusionRos::work, this);
   const std::string sync_window = grouping.sync_window > 0.0
       ? core::numberText(1e3 * grouping.sync_window, 3) + " ms"
-      : "measured (" + core::numberText(100.0 * grouping.period_fraction, 3) + " % of the rig's frame period)";
+      : "measured (the sensors' phases' arc + " + core::numberText(1e3 * grouping.phase_margin, 3) +
+            " ms, at most " + core::numberText(100.0 * grouping.period_fraction, 3) +
+            " % of the rig's frame period)";
   ROS_INFO_NAMED(name_, "%s: %zu sensors, method %s, window %d, lag %d, sync window %s, "
                  "max wait %.0f ms, world frame %s", name_.c_str(), sensor_names_.size(),
                  core::fusionMethodName(params.method).c_str(), params.window, params.lag,

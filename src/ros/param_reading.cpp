@@ -49,6 +49,18 @@ double numberParam(const ros::NodeHandle& pnh, const std::string& key, double fa
   return value;
 }
 
+double numberParam(const ros::NodeHandle& pnh, const std::string& key, double fallback, double min,
+                   double max, const std::string& unit) {
+  const double value = numberParam(pnh, key, fallback);
+  if (value < min || value > max) {
+    std::ostringstream message;
+    message << "parameter " << fullName(pnh, key) << " is " << value << "; it must be in " << min
+            << ".." << max << " " << unit;
+    throw std::invalid_argument(message.str());
+  }
+  return value;
+}
+
 int integerParam(const ros::NodeHandle& pnh, const std::string& key, int fallback, int min, int max) {
   const double value = numberParam(pnh, key, fallback);
   if (value != std::floor(value) || value < min || value > max) {

@@ -27,6 +27,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   spec_.scene_file = stringParam(pnh_, "scene", "");  // a file or a name; replaces ~motion
   seed_ = integerParam(pnh_, "seed", 1, 0, 1 << 30);
   spec_.rate = numberParam(pnh_, "rate", 0.0);
+  spec_.phase_spread = numberParam(pnh_, "phase_spread", spec_.phase_spread, 0.0, 1.0, "s");
   if (spec_.rate < 0.0 || spec_.rate > 120.0) {
     throw std::invalid_argument("~rate " + std::to_string(spec_.rate) + " Hz must be within 0..120 (0: the rig file's)");
   }

@@ -53,9 +53,9 @@ int main(int argc, char** argv) {
                     "the frame of the fused skeletons");
   command_line.number("sync-window", &options.grouping.sync_window, "S",
                       tools::Bounds::closed(0.0, 1.0, "s"),
-                      "captures of one instant lie within this of the first; 0: 90 % of the "
-                      "rig's frame period, measured from the stamps (free-running sensors "
-                      "have any phase)",
+                      "captures of one instant lie within this of the first; 0: measured from "
+                      "the stamps, the arc of the frame period holding the sensors' phases plus "
+                      "4 ms, at most 90 % of the period (free-running sensors have any phase)",
                       "0 (measured)");
   command_line.number("max-wait", &options.grouping.max_wait, "S",
                       tools::Bounds::closed(0.0, 10.0, "s"),

@@ -73,7 +73,10 @@ TEST(BadConfiguration, NodesExitNonZeroNamingTheValue) {
       {"fusion_node", {{"sigma", 0.0}}, "sigma is 0; it must be 0 < value <= 10"},
       {"fusion_node", {{"window", 1e12}}, "window is 1e+12"},
       {"fusion_node", {{"sensors", list({"xtion1", ""})}}, "item 2 is empty"},
-      {"fusion_node", {{"max_wait", -1.0}}, "max_wait -1"},
+      {"fusion_node", {{"max_wait", -1.0}}, "max_wait is -1; it must be in 0..10 s"},
+      {"fusion_node", {{"max_wait", 60.0}}, "max_wait is 60; it must be in 0..10 s"},
+      {"fusion_node", {{"sync_window", 5.0}}, "sync_window is 5; it must be in 0..1 s"},
+      {"fusion_node", {{"gone_after", 0.0}}, "gone_after is 0; it must be in 0.01..60 s"},
       {"fusion_node", {{"kalman/gate", std::numeric_limits<double>::infinity()}}, "gate is inf"},
       {"fusion_node", {{"window", 10}, {"lag", 10}}, "lag 10"},
       {"fusion_node", {{"window", 0}}, "window is 0"},
@@ -228,6 +231,15 @@ TEST(ParamReading, RefusalsNameTheParameter) {
         << error.what();
   }
   EXPECT_THROW(sf::integerParam(pnh, "count", 1, 0, 5), std::invalid_argument);
+  EXPECT_EQ(sf::numberParam(pnh, "fraction", 1.0, 0.0, 2.5, "m"), 2.5);
+  EXPECT_EQ(sf::numberParam(pnh, "fraction_absent", 1.5, 0.0, 2.5, "m"), 1.5);
+  try {
+    sf::numberParam(pnh, "fraction", 1.0, 0.0, 2.0, "m");
+    ADD_FAILURE() << "2.5 taken within 0..2";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("/fraction is 2.5; it must be in 0..2 m"), std::string::npos)
+        << error.what();
+  }
   pnh.setParam("names", std::vector<std::string>{"a", "b"});
   EXPECT_EQ(sf::stringListParam(pnh, "names", {}), (std::vector<std::string>{"a", "b"}));
   EXPECT_THROW(sf::stringListParam(pnh, "count", {}), std::invalid_argument);

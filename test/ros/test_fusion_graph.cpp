@@ -1,6 +1,7 @@
 // rostest: the fusion nodelet fed by the simulated rig publishes fused skeletons at the
 // sensors' rate, close to the ground truth, with TF frames per joint. Private parameters:
-//   ~duration (s, 6), ~min_rate (Hz, 25), ~max_mpjpe (m), ~track_frame (fused/torso_1),
+//   ~duration (s, 6), ~min_rate (Hz, 25), ~max_rate (Hz, 0: none; fused messages per second at
+//   most, e.g. the rig's rate: no instant split in two), ~max_mpjpe (m), ~track_frame (fused/torso_1),
 //   ~people (1: every message holds exactly that many tracks once all are tracked, each with
 //   its TF frames, and no track id changes)
 #include <gtest/gtest.h>
@@ -19,10 +20,11 @@ namespace sf = skeleton_fusion;
 
 TEST(FusionGraph, FusedSkeletonsFollowTheGroundTruthAtTheSensorRate) {
   ros::NodeHandle nh, pnh("~");
-  double duration = 6.0, min_rate = 25.0, max_mpjpe = 0.1;
+  double duration = 6.0, min_rate = 25.0, max_rate = 0.0, max_mpjpe = 0.1;
   std::string track_frame = "fused/torso_1";
   pnh.param("duration", duration, duration);
   pnh.param("min_rate", min_rate, min_rate);
+  pnh.param("max_rate", max_rate, max_rate);
   pnh.param("max_mpjpe", max_mpjpe, max_mpjpe);
   pnh.param("track_frame", track_frame, track_frame);
   int people = 1;
@@ -78,6 +80,10 @@ TEST(FusionGraph, FusedSkeletonsFollowTheGroundTruthAtTheSensorRate) {
   std::lock_guard<std::mutex> lock(mutex);
   const double rate = fused.size() / duration;
   EXPECT_GT(rate, min_rate) << fused.size() << " fused skeletons in " << duration << " s";
+  if (max_rate > 0.0) {
+    EXPECT_LE(rate, max_rate) << fused.size() << " fused skeletons in " << duration
+                              << " s: instants split into partial groups";
+  }
   std::set<int> track_ids;
   for (const auto& message : fused) {
     ASSERT_EQ(message->header.frame_id, "world");

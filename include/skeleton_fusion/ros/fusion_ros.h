@@ -16,9 +16,10 @@
 //                   until its first user_mask arrives (and paired exactly from then on)   []
 //   ~world_frame    (string) frame of the fused output (a leading / is dropped)   world
 //   ~tf_prefix      (string) prefix of the per-joint TF frames     fused/
-//   ~sync_window    (double) s, captures of one instant lie within this; 0: 90 % of the rig's
-//                   frame period, measured from the stamps (free-running sensors have any
-//                   phase; core/frame_grouper.h)   0
+//   ~sync_window    (double) s, captures of one instant lie within this; 0: measured from the
+//                   stamps, the arc of the frame period holding the sensors' phases plus 4 ms,
+//                   at most 90 % of the period (free-running sensors have any phase;
+//                   core/frame_grouper.h)   0
 //   ~max_wait       (double) s, a group is fused at most this long after its first capture  0.05
 //   ~gone_after     (double) s, a sensor silent this long is not waited for   1.0
 //   ~publish_sensor_markers (bool) each sensor's raw skeleton in fusion/markers   true

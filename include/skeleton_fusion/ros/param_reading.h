@@ -13,6 +13,11 @@ namespace skeleton_fusion {
 // std::invalid_argument naming the key when it is not a finite number.
 double numberParam(const ros::NodeHandle& pnh, const std::string& key, double fallback);
 
+// A number within [min, max] (in `unit`, for the message), `fallback` when absent. Throws
+// std::invalid_argument naming the key, the value and the range.
+double numberParam(const ros::NodeHandle& pnh, const std::string& key, double fallback, double min,
+                   double max, const std::string& unit);
+
 // An integer parameter within [min, max], `fallback` when absent. Throws std::invalid_argument
 // naming the key, the value and the range.
 int integerParam(const ros::NodeHandle& pnh, const std::string& key, int fallback, int min, int max);

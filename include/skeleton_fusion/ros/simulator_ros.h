@@ -8,6 +8,8 @@
 //                          config/scene_NAME.yaml (e.g. two_people_crossing)   ""
 //   ~seed         (int)    random seed                   1
 //   ~rate         (double) Hz of every sensor; 0 = the rig file's   0
+//   ~phase_spread (double) s, 0..1: each sensor's capture phase is uniform in [0, this)
+//                 (free-running sensors: a frame period, 1/30)   0.01
 //   ~depth        (bool)   publish <sensor>/depth/image_raw (16UC1 mm) and depth/camera_info  false
 //   ~sensors_without_masks (string list) sensors that publish skeletons only (no user_mask,
 //                 no camera_info), as a Kinect under its own tracker; [all]: every one   []
