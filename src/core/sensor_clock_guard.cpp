@@ -60,15 +60,43 @@ bool SensorClockGuard::recentCandidate(const SensorState& state, double now) con
 }
 
 bool SensorClockGuard::rigOffset(int sensor, double now, double* offset) const {
+  // The clock most live sensors agree on (this one's included), not that of whoever was
+  // heard first: a rig that started with one bad clock among good ones must not follow it.
+  // Ties go to the clock of another sensor not quarantined (a newcomer does not outvote the
+  // rig it joins), then to the judged sensor's own if it is not quarantined (a sensor in good
+  // standing is not judged by a quarantined one's clock), then to the lowest index.
+  const auto usable = [&](size_t k) {
+    const SensorState& state = sensors_[k];
+    return live(state, now) && state.has_stamp;
+  };
+  bool others = false;
+  long best = -1;
+  double best_support = 0.0;
+  for (size_t j = 0; j < sensors_.size(); ++j) {
+    if (!usable(j)) continue;
+    if (static_cast<int>(j) != sensor) others = true;
+    double support = sensors_[j].quarantined ? 0.0 : static_cast<int>(j) == sensor ? 0.25 : 0.5;
+    for (size_t k = 0; k < sensors_.size(); ++k) {
+      if (usable(k) && std::abs(sensors_[k].offset - sensors_[j].offset) <= params_.tolerance) ++support;
+    }
+    if (support > best_support) {
+      best = static_cast<long>(j);
+      best_support = support;
+    }
+  }
+  if (!others) return false;
+  if (best == sensor) {  // its clock is the rig's
+    *offset = sensors_[sensor].offset;
+    return true;
+  }
+  // The median of the other sensors of that clock.
   std::vector<double> offsets;
   for (size_t k = 0; k < sensors_.size(); ++k) {
-    const SensorState& other = sensors_[k];
-    if (static_cast<int>(k) == sensor || !live(other, now) || other.quarantined || !other.has_stamp) {
-      continue;
+    if (static_cast<int>(k) != sensor && usable(k) &&
+        std::abs(sensors_[k].offset - sensors_[best].offset) <= params_.tolerance) {
+      offsets.push_back(sensors_[k].offset);
     }
-    offsets.push_back(other.offset);
   }
-  if (offsets.empty()) return false;
   std::sort(offsets.begin(), offsets.end());
   const size_t middle = offsets.size() / 2;
   *offset = offsets.size() % 2 == 1 ? offsets[middle] : 0.5 * (offsets[middle - 1] + offsets[middle]);

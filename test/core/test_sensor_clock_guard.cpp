@@ -250,6 +250,56 @@ TEST(SensorClockGuard, TwoSensorsTheOneWhoseClockJumpsIsQuarantined) {
   EXPECT_EQ(outcome.reasons[1], (std::vector<std::string>{"clock 2.0 s ahead of the rig", "stamps went back by 2.0 s"}));
 }
 
+// A rig whose first sensor heard has a clock 2 s ahead: it sets the rig's offset until the
+// others, who agree with each other, outnumber it; then it is quarantined and they are fused.
+// The first good sensor is refused until then and rejoins after rejoin_after.
+TEST(SensorClockGuard, ABadClockHeardFirstDoesNotTakeTheRig) {
+  for (int bad = 0; bad < 3; ++bad) {
+    SCOPED_TRACE("sensor " + std::to_string(bad) + " 2 s ahead from the start");
+    std::vector<Capture> captures = rigCaptures(RigSpec(), [bad](int sensor, double, double stamp) {
+      return sensor == bad ? stamp + 2.0 : stamp;
+    });
+    // The bad sensor is heard first: it starts 0.2 s before the others.
+    for (Capture& capture : captures) {
+      if (capture.sensor == bad) capture.arrival -= 0.2;
+    }
+    std::sort(captures.begin(), captures.end(),
+              [](const Capture& a, const Capture& b) { return a.arrival < b.arrival; });
+    sf::SensorClockGuard guard(3, sf::SensorClockGuardParams());
+    const Outcome outcome = run(guard, captures, 3);
+    EXPECT_TRUE(guard.quarantined(bad));
+    EXPECT_EQ(guard.reason(bad), "clock 2.2 s ahead of the rig");  // arriving 0.2 s sooner too
+    for (int sensor = 0; sensor < 3; ++sensor) {
+      if (sensor == bad) continue;
+      EXPECT_FALSE(guard.quarantined(sensor)) << "sensor " << sensor;
+      // Admitted from its first second on (the first good one after rejoin_after, 0.5 s).
+      EXPECT_LT(firstAdmittedFrom(outcome, sensor, 0.0), 1.0 + 0.5 + 3.0 / 30) << "sensor " << sensor;
+      EXPECT_LE(guard.refused(sensor), 20) << "sensor " << sensor;
+      EXPECT_GE(outcome.admitted[sensor].size(), 880u) << "sensor " << sensor;  // of 900
+    }
+    // The bad sensor's captures before the second good one came (0.2 s and a period or two).
+    EXPECT_LE(outcome.admitted[bad].size(), 10u);
+    EXPECT_EQ(guard.bagLoops(), 0);
+  }
+}
+
+// Two sensors: whichever is quarantined, the other keeps its standing (a tie of one clock
+// against one is not lost to a quarantined sensor's).
+TEST(SensorClockGuard, TwoSensorsEitherOneQuarantinedLeavesTheOther) {
+  for (int faulty = 0; faulty < 2; ++faulty) {
+    SCOPED_TRACE("sensor " + std::to_string(faulty) + " 2 s ahead from 10 to 15 s");
+    RigSpec spec;
+    spec.sensors = 2;
+    sf::SensorClockGuard guard(2, sf::SensorClockGuardParams());
+    const Outcome outcome = run(guard, rigCaptures(spec, [faulty](int sensor, double time, double stamp) {
+      return sensor == faulty && time >= 10.0 && time < 15.0 ? stamp + 2.0 : stamp;
+    }), 2);
+    EXPECT_TRUE(outcome.refused[1 - faulty].empty());
+    EXPECT_EQ(outcome.reasons[faulty], (std::vector<std::string>{"clock 2.0 s ahead of the rig", "stamps went back by 2.0 s"}));
+    EXPECT_FALSE(guard.quarantined(faulty)) << "rejoined after the fault";
+  }
+}
+
 TEST(SensorClockGuard, OneSensorRigLoopsAtOnceJumpsAheadAndPauses) {
   RigSpec spec;
   spec.sensors = 1;

@@ -5,8 +5,10 @@
 // wall clock, also for bag playback: it runs at the rate the stamps do, give or take).
 //
 // A sensor's offset is stamp - arrival of its newest capture: its clock's offset plus its
-// transport delay, steady from capture to capture whatever its phase. The rig's offset is the
-// median offset of the other live sensors (a capture within live_after, not quarantined). A
+// transport delay, steady from capture to capture whatever its phase. The rig's clock is the one
+// most live sensors (a capture within live_after) agree on within tolerance, quarantined or
+// not, the sensor judged included; a tie goes to the clock of sensors not quarantined. The
+// rig's offset is the median offset of the other sensors on that clock. A
 // capture is refused, and its sensor quarantined, when
 //   - its stamp is not a positive finite number ("stamp 0");
 //   - it is older than the sensor's previous stamp by more than max_step_back ("stamps went
@@ -22,7 +24,8 @@
 //     shrinks (a pause in playback) is a gap, not a fault.
 // A quarantined sensor rejoins at its first capture after rejoin_after seconds (arrival) during
 // which every capture of it passed these checks; until then its captures are refused and
-// counted. At start the first sensor heard sets the rig's offset. Not thread-safe: the caller
+// counted. At start the first sensor heard sets the rig's offset, until more sensors agree on
+// another clock: then it is quarantined and they are fused. Not thread-safe: the caller
 // serialises check().
 #pragma once
 
@@ -83,7 +86,8 @@ class SensorClockGuard {
 
   bool live(const SensorState& state, double now) const;
   bool recentCandidate(const SensorState& state, double now) const;
-  // The median offset of the other live sensors not quarantined; false when there are none.
+  // The rig's offset against which `sensor` is judged: the median offset of the other live
+  // sensors on the clock most live sensors agree on; false when there are none.
   bool rigOffset(int sensor, double now, double* offset) const;
   bool isBagLoop(int sensor, double now) const;
   void startAfresh(int sensor, double now);  // after a bag loop that `sensor` completed
