@@ -23,6 +23,8 @@ namespace skeleton_fusion {
 
 namespace {
 
+constexpr double kMaxWaitMargin = 0.01;  // s, the transport jitter a group's captures may add
+
 // The live-tunable subset of the parameters, as dynamic_reconfigure shows it.
 FusionConfig configOf(const core::FusionParams& params) {
   FusionConfig config = FusionConfig::__getDefault__();
@@ -657,6 +659,16 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   } else {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK,
                    "fusing with " + core::fusionMethodName(requested_params_.method));
+  }
+  // A group's last capture may come up to the window after its first: a max_wait not well
+  // above it sends groups out partial (a 20 Hz rig's phases can spread over 45 ms).
+  const double window = grouper_->syncWindow(), max_wait = grouper_->params().max_wait;
+  if (window > max_wait - kMaxWaitMargin) {
+    status.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN,
+                        "sync window " + core::numberText(1e3 * window, 3) + " ms is within " +
+                            core::numberText(1e3 * kMaxWaitMargin, 2) + " ms of max_wait " +
+                            core::numberText(1e3 * max_wait, 3) +
+                            " ms: groups may go out partial; raise ~max_wait");
   }
   status.add("output rate (Hz)", rate);
   status.add("latency p50 (ms)", 1e3 * latencies_.percentile(50));
