@@ -78,6 +78,7 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   grouping.sync_window = numberParam(pnh_, "sync_window", grouping.sync_window, 0.0, 1.0, "s");
   grouping.max_wait = numberParam(pnh_, "max_wait", grouping.max_wait, 0.0, 10.0, "s");
   grouping.gone_after = numberParam(pnh_, "gone_after", grouping.gone_after, 0.01, 60.0, "s");
+  grouping.due_margin = numberParam(pnh_, "due_margin", grouping.due_margin, 0.0, 1.0, "s");
   debug_image_width_ = integerParam(pnh_, "debug_image_width", 160, 16, 640);
   core::FloodGuardParams flooding;
   const double max_capture_rate = numberParam(pnh_, "max_capture_rate", 150.0);

@@ -304,6 +304,51 @@ TEST(FrameGrouper, MeasuredWindowFollowsTheRigsRateAndIgnoresFloodsAndGaps) {
   EXPECT_NEAR(grouper.syncWindow(), 0.006 + 0.004, 0.0008) << "after the flood and the pause";
 }
 
+// An Xtion drops a frame now and then (USB): a group missing one goes out once that frame is
+// overdue on its sensor's cadence (due_margin after its usual arrival), not after max_wait,
+// and every frame that does come is grouped.
+TEST(FrameGrouper, ALostFrameCostsItsDueTimeNotMaxWait) {
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Capture> all, captures;
+  const int frames = 600;
+  addSensor(&all, 0, frames, kPeriod, 0.000, 0.0, 0.005, &random);
+  addSensor(&all, 1, frames, kPeriod, 0.004, 0.0, 0.006, &random);
+  addSensor(&all, 2, frames, kPeriod, 0.012, 0.0, 0.008, &random);
+  std::vector<bool> lost(frames, false);  // sensor 2's, one in 20 after its first second
+  for (const Capture& capture : all) {
+    const bool drop = capture.sensor == 2 && capture.index > 30 && unit(random) < 0.05;
+    if (drop) lost[capture.index] = true;
+    if (!drop) captures.push_back(capture);
+  }
+  sortByArrival(&captures);
+  Grouper::Params params;
+  Grouper grouper(3, params);
+  const std::vector<Emitted> emitted = run(&grouper, captures, captures.back().arrival + 0.2);
+  expectWellFormed(emitted, grouper, captures.size());
+  ASSERT_EQ(emitted.size(), static_cast<size_t>(frames)) << "one group per instant";
+  EXPECT_EQ(grouper.stats().late_frames, 0);
+  EXPECT_EQ(grouper.stats().replaced_duplicates, 0);
+  int without = 0;
+  for (size_t g = 0; g < emitted.size(); ++g) {
+    const Grouper::Group& group = emitted[g].group;
+    const double waited = emitted[g].emitted_at - earliestArrival(group);
+    if (!lost[g]) {
+      EXPECT_TRUE(group.complete) << "group " << g;
+      continue;
+    }
+    ++without;
+    EXPECT_EQ(group.members.size(), 2u) << "group " << g;
+    // Sensor 2's frame was due 12 ms after sensor 0's stamp, 8-10 ms on the way: it is given
+    // due_margin more, then the group goes (at the next poll: a 10 ms timer here).
+    const double due = 0.012 + 0.009 - 0.006;  // after sensor 0's arrival
+    EXPECT_GE(waited, due + params.due_margin - 0.003) << "group " << g;
+    EXPECT_LE(waited, due + params.due_margin + 0.003 + kTimerStep) << "group " << g;
+    EXPECT_LT(waited, params.max_wait - 0.005) << "group " << g;
+  }
+  EXPECT_GT(without, 15);
+}
+
 TEST(FrameGrouper, SilentSensorIsWaitedForThenGoneThenWaitedForAgain) {
   const unsigned seed = 3;
   std::mt19937 random(seed);
@@ -333,11 +378,18 @@ TEST(FrameGrouper, SilentSensorIsWaitedForThenGoneThenWaitedForAgain) {
       EXPECT_TRUE(group.complete) << "stamp " << group.stamp;
       EXPECT_EQ(group.members.size(), 3u) << "stamp " << group.stamp;
     } else if (group.stamp > 2.0 && group.stamp < 2.9) {
-      // Sensor 2 not gone yet: waited for, up to max_wait (plus a timer step).
+      // Sensor 2 not gone yet: waited for until its frame is overdue (its phase 9 ms, its
+      // delay 5-7 ms and due_margin 15 ms after sensor 0's frame, which arrived 5-7 ms after
+      // its stamp; plus a timer step), not max_wait. Silent for over max_period (0.5 s), its
+      // phase leaves the measured window, and with it the groups it could join: not waited for.
       EXPECT_FALSE(group.complete) << "stamp " << group.stamp;
       EXPECT_EQ(group.members.size(), 2u);
-      EXPECT_GE(waited, params.max_wait - 1e-9) << "stamp " << group.stamp;
-      EXPECT_LE(waited, params.max_wait + kTimerStep + 1e-9) << "stamp " << group.stamp;
+      if (group.stamp < 2.45) {
+        EXPECT_GE(waited, 0.009 + params.due_margin - 0.003) << "stamp " << group.stamp;
+      } else if (group.stamp > 2.55) {
+        EXPECT_LT(waited, 0.009) << "stamp " << group.stamp;
+      }
+      EXPECT_LE(waited, 0.009 + params.due_margin + 0.003 + kTimerStep + 1e-9) << "stamp " << group.stamp;
     } else if (group.stamp > 3.05 && group.stamp < 3.99) {
       // Gone: complete without it, at once.
       EXPECT_TRUE(group.complete) << "stamp " << group.stamp;

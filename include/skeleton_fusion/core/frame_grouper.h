@@ -29,7 +29,9 @@
 //
 // Emission, in strictly increasing stamp order: the oldest open group goes out when it is
 // complete (every sensor not gone has a frame in it), when max_wait has passed since its first
-// frame arrived, or when a newer group is complete (each sensor sends its frames in stamp
+// frame arrived, when every missing sensor's frame is overdue (on the sensor's own cadence and
+// usual delay, its next frame is of a later instant, or should have arrived due_margin ago: a
+// frame lost on the way costs that, not max_wait), or when a newer group is complete (each sensor sends its frames in stamp
 // order, so nothing more can come for the older one). A sensor is gone once no frame of it has
 // arrived for gone_after (never-seen sensors count from the first call); from its next frame
 // on it is waited for again; a sensor the caller excludes (setExcluded) is gone until included
@@ -64,6 +66,7 @@ struct FrameGrouperParams {
   double min_period = 1.0 / 200;     // s; a shorter interval between a sensor's frames is a flood's
   double max_period = 0.5;           // s; a longer one is a gap (frames lost, a sensor paused)
   double max_wait = 0.05;      // s of arrival clock after a group's first frame, then sent partial
+  double due_margin = 0.015;   // s after a missing sensor's frame was due (see below), then sent partial
   double gone_after = 1.0;     // s of arrival clock; a sensor silent this long is not waited for
   double max_jump_back = 1.0;  // s; a stamp older than the newest seen by more resets
   size_t max_pending = 8;      // open groups at most, the oldest sent beyond (bounded memory)
@@ -83,6 +86,8 @@ struct FrameGrouperParams {
             << " s and max_period " << max_period << " s must be positive and in that order";
     } else if (!(max_wait >= 0.0) || !std::isfinite(max_wait)) {
       error << "max_wait " << max_wait << " s must not be negative";
+    } else if (!(due_margin >= 0.0) || !std::isfinite(due_margin)) {
+      error << "due_margin " << due_margin << " s must not be negative";
     } else if (!(gone_after > 0.0) || !std::isfinite(gone_after)) {
       error << "gone_after " << gone_after << " s must be positive";
     } else if (!(max_jump_back > 0.0) || !std::isfinite(max_jump_back)) {
@@ -150,7 +155,7 @@ class FrameGrouper {
     sensors_[sensor].last_arrival = arrival;
     newest_stamp_ = has_newest_stamp_ ? std::max(newest_stamp_, stamp) : stamp;
     has_newest_stamp_ = true;
-    measureWindow(sensor, stamp);
+    measureWindow(sensor, stamp, arrival);
     size_t unpolled = ready_.size();  // emitted before this call and not collected since
     place(sensor, stamp, std::move(frame), arrival, kNoGroup);
     for (; unpolled > 0 && ready_.size() > params_.max_pending; --unpolled) {
@@ -204,11 +209,15 @@ class FrameGrouper {
     double last_arrival = 0.0;
   };
   static constexpr int kPeriodIntervals = 9;  // a sensor's recent intervals, for its period
-  struct SensorPeriod {  // kept through reset(): a bag loop does not change the rig's rate
+  struct SensorPeriod {  // periods kept through reset(): a bag loop does not change the rig's rate
     bool has_stamp = false;
     double last_stamp = 0.0;
     std::array<double, kPeriodIntervals> intervals{};
     int count = 0, next = 0;
+    std::array<double, kPeriodIntervals> delays{};  // arrival - stamp of its recent frames
+    int delay_count = 0, next_delay = 0;
+    double period = 0.0;  // median of the intervals, once there are three
+    double delay = 0.0;   // median of the delays, once there are three
   };
   struct Member {
     int sensor;
@@ -240,14 +249,17 @@ class FrameGrouper {
     open_.clear();
     ready_.clear();
     sensors_.assign(sensor_count_, SensorState());
-    for (SensorPeriod& period : periods_) period.has_stamp = false;
+    for (SensorPeriod& period : periods_) {  // a loop keeps the rates, not stamp - arrival
+      period.has_stamp = false;
+      period.delay_count = period.next_delay = 0;
+    }
     clock_started_ = false;
     has_newest_stamp_ = false;
     has_emitted_ = false;
   }
 
   // Notes the interval since the sensor's newest frame and measures the window again.
-  void measureWindow(int sensor, double stamp) {
+  void measureWindow(int sensor, double stamp, double arrival) {
     SensorPeriod& own = periods_[sensor];
     if (own.has_stamp) {
       const double interval = stamp - own.last_stamp;
@@ -255,17 +267,19 @@ class FrameGrouper {
         own.intervals[own.next] = interval;
         own.next = (own.next + 1) % kPeriodIntervals;
         own.count = std::min(own.count + 1, kPeriodIntervals);
+        if (own.count >= 3) own.period = median(own.intervals, own.count);
       }
     }
+    own.delays[own.next_delay] = arrival - stamp;
+    own.next_delay = (own.next_delay + 1) % kPeriodIntervals;
+    own.delay_count = std::min(own.delay_count + 1, kPeriodIntervals);
+    if (own.delay_count >= 3) own.delay = median(own.delays, own.delay_count);
     if (!own.has_stamp || stamp > own.last_stamp) own.last_stamp = stamp;
     own.has_stamp = true;
     if (params_.sync_window > 0.0) return;
     std::vector<double> sensor_periods;
     for (const SensorPeriod& period : periods_) {
-      if (period.count < 3) continue;
-      std::array<double, kPeriodIntervals> sorted = period.intervals;
-      std::sort(sorted.begin(), sorted.begin() + period.count);
-      sensor_periods.push_back(sorted[period.count / 2]);
+      if (period.count >= 3) sensor_periods.push_back(period.period);
     }
     double rig_period = params_.initial_period;
     if (!sensor_periods.empty()) {
@@ -275,6 +289,27 @@ class FrameGrouper {
     }
     measured_window_ = std::min(params_.period_fraction * rig_period,
                                 phasesArc(rig_period) + params_.phase_margin);
+  }
+
+  static double median(std::array<double, kPeriodIntervals> values, int count) {
+    std::sort(values.begin(), values.begin() + count);
+    return values[count / 2];
+  }
+
+  // Whether `sensor`'s frame for `group` is no longer to be waited for at `now`: on its own
+  // cadence (its newest stamp plus whole periods) its next frame is of a later instant than
+  // the group's, or should have arrived (its usual delay) more than due_margin ago: lost on
+  // the way (an Xtion dropping a frame). Unknown before three intervals and three delays.
+  bool overdue(const OpenGroup& group, int sensor, double now) const {
+    const SensorPeriod& own = periods_[sensor];
+    if (!own.has_stamp || own.count < 3 || own.delay_count < 3) return false;
+    const double start = group.earliest(), window = syncWindow();
+    double expected = own.last_stamp + own.period;
+    if (expected < start - window) {
+      expected += std::ceil((start - window - expected) / own.period) * own.period;
+    }
+    if (expected > start + window) return true;
+    return now > expected + own.delay + params_.due_margin;
   }
 
   // The shortest arc of `period` holding the phases of the sensors heard lately (their newest
@@ -426,8 +461,14 @@ class FrameGrouper {
   }
 
   bool frontIsDecided(double now) const {
-    if (isComplete(open_.front(), now)) return true;
-    if (now - open_.front().opened_at >= params_.max_wait) return true;
+    const OpenGroup& front = open_.front();
+    if (isComplete(front, now)) return true;
+    if (now - front.opened_at >= params_.max_wait) return true;
+    bool awaited = false;  // a sensor not gone whose frame may still come
+    for (int sensor = 0; sensor < sensor_count_ && !awaited; ++sensor) {
+      awaited = !isGone(sensor, now) && front.memberOf(sensor) == nullptr && !overdue(front, sensor, now);
+    }
+    if (!awaited) return true;
     for (size_t k = 1; k < open_.size(); ++k) {
       if (isComplete(open_[k], now)) return true;
     }

@@ -22,6 +22,9 @@
 //                   core/frame_grouper.h)   0
 //   ~max_wait       (double) s, a group is fused at most this long after its first capture  0.05
 //   ~gone_after     (double) s, a sensor silent this long is not waited for   1.0
+//   ~due_margin     (double) s; a group missing a sensor's capture goes out this long after
+//                   that capture was due (the sensor's cadence and usual delay: a frame lost
+//                   on the way), if max_wait has not come first; 0 to 1   0.015
 //   ~publish_sensor_markers (bool) each sensor's raw skeleton in fusion/markers   true
 //   ~debug_image_width (int) px, width of each sensor's tile in fusion/debug_image   160
 //   ~max_capture_rate (double) Hz; a sensor sending more than three messages per capture at
