@@ -72,6 +72,12 @@ labelling_cost: 50.0
 # backward is mirrored; either steers the labelling as a back view does. Side-on views are not
 # judged. 0 turns it off. Default 0.04 m.
 knee_flexion: 0.04  # m
+# full_mirror only. People bend forward far more than they lean back: a sensor skeleton whose
+# neck is more than trunk_lean (m, horizontal, along its facing) ahead of its hips is labelled
+# as it is, one whose neck is as far behind them is mirrored (bending to the floor, squatting,
+# reaching); when its knees say otherwise, neither counts. Side-on views are not judged. 0 turns
+# it off. Default 0.25 m (about 30 degrees of a 0.5 m trunk).
+trunk_lean: 0.25  # m
 # full_mirror only. A view within side_on_angle of square to the torso is side-on (its knees are
 # not judged). A Kalman filter is mirrored once the references' votes against its labelling (one
 # per reference and frame, less one for each in favour, kept at relabel_decay per frame) exceed

@@ -71,6 +71,7 @@ labelling_cost: 50.0
 # backward is mirrored; either steers the labelling as a back view does. Side-on views are not
 # judged. 0 turns it off. Default 0.04 m.
 knee_flexion: 0.04  # m
+trunk_lean: 0.25  # m, see config/fusion.yaml
 # full_mirror only. A view within side_on_angle of square to the torso is side-on (its knees are
 # not judged). A Kalman filter is mirrored once the references' votes against its labelling (one
 # per reference and frame, less one for each in favour, kept at relabel_decay per frame) exceed

@@ -54,6 +54,8 @@ std::string FusionParams::validationError() const {
     error << "labelling_cost " << labelling.labelling_cost << " must not be negative";
   } else if (!(labelling.knee_flexion >= 0.0) || !std::isfinite(labelling.knee_flexion)) {
     error << "knee_flexion " << labelling.knee_flexion << " m must not be negative";
+  } else if (!(labelling.trunk_lean >= 0.0) || !std::isfinite(labelling.trunk_lean)) {
+    error << "trunk_lean " << labelling.trunk_lean << " m must not be negative";
   } else if (!(labelling.side_on_angle >= 0.0 && labelling.side_on_angle <= 90.0)) {
     error << "side_on_angle " << labelling.side_on_angle << " degrees must be in 0..90";
   } else if (!(labelling.relabel_votes >= 0.0) || !std::isfinite(labelling.relabel_votes)) {

@@ -30,6 +30,7 @@ const std::vector<FusionNumberKey>& fusionNumberKeys() {
       {"back_view_angle", false, 90, 180, [](P* p, double v) { p->labelling.back_view_angle = v; }},
       {"labelling_cost", false, 0, 1e6, [](P* p, double v) { p->labelling.labelling_cost = v; }},
       {"knee_flexion", false, 0, 1, [](P* p, double v) { p->labelling.knee_flexion = v; }},
+      {"trunk_lean", false, 0, 2, [](P* p, double v) { p->labelling.trunk_lean = v; }},
       {"side_on_angle", false, 0, 90, [](P* p, double v) { p->labelling.side_on_angle = v; }},
       {"relabel_votes", false, 0, 1000, [](P* p, double v) { p->labelling.relabel_votes = v; }},
       {"knees_of_consensus", false, 0, 1, [](P* p, double v) { p->labelling.knees_of_consensus = v; }},

@@ -8,11 +8,17 @@ namespace skeleton_fusion::core {
 
 LabellingCues::LabellingCues(const LabellingCueParams& params) : params_(params) {}
 
-void LabellingCues::judgeKnees(const Skeleton& skeleton) {
-  const double flexion = kneeFlexion(skeleton);
-  if (std::abs(flexion) <= params_.knee_flexion) return;
-  references_.push_back(flexion > 0.0 ? skeleton : mirrored(skeleton));
-  ++counts_.bent_knee_views;
+void LabellingCues::judgePosture(const Skeleton& skeleton) {
+  // +1: labelled as it is, -1: mirrored, 0: no say.
+  const auto verdict = [](double value, double bound) {
+    return bound <= 0.0 || std::abs(value) <= bound ? 0 : value > 0.0 ? 1 : -1;
+  };
+  const int knees = verdict(kneeFlexion(skeleton), params_.knee_flexion);
+  const int trunk = verdict(trunkLean(skeleton), params_.trunk_lean);
+  if (knees * trunk < 0 || knees + trunk == 0) return;
+  references_.push_back(knees + trunk > 0 ? skeleton : mirrored(skeleton));
+  if (knees != 0) ++counts_.bent_knee_views;
+  if (trunk != 0) ++counts_.bent_trunk_views;
 }
 
 void LabellingCues::findReferences(const std::vector<const Skeleton*>& skeletons,
@@ -39,9 +45,9 @@ void LabellingCues::findReferences(const std::vector<const Skeleton*>& skeletons
       continue;
     }
     const bool side_on = std::abs(facing_cosine) < side_on_cosine;
-    if (params_.knee_flexion <= 0.0 || side_on) continue;
+    if ((params_.knee_flexion <= 0.0 && params_.trunk_lean <= 0.0) || side_on) continue;
     if (!of_consensus) {
-      judgeKnees(*skeleton);
+      judgePosture(*skeleton);
       continue;
     }
     const Skeleton oriented = orientedLike(*skeleton, *labelling);
@@ -58,7 +64,7 @@ void LabellingCues::findReferences(const std::vector<const Skeleton*>& skeletons
     consensus.positions[joint] /= counts[joint];
     consensus.confidences[joint] /= counts[joint];
   }
-  if (consensus.validJointCount() > 0) judgeKnees(consensus);
+  if (consensus.validJointCount() > 0) judgePosture(consensus);
 }
 
 bool LabellingCues::contradicts(const Skeleton& labelling) {

@@ -103,6 +103,18 @@ double kneeFlexion(const Skeleton& skeleton) {
   return std::abs(flexions[0]) < std::abs(flexions[1]) ? flexions[0] : flexions[1];
 }
 
+double trunkLean(const Skeleton& skeleton) {
+  const Eigen::Vector3d facing = facingDirection(skeleton);
+  if (facing.isZero() || !skeleton.isValid(kNeck) || !skeleton.isValid(kLeftHip) ||
+      !skeleton.isValid(kRightHip)) {
+    return 0.0;
+  }
+  Eigen::Vector3d lean = skeleton.positions[kNeck] -
+                         0.5 * (skeleton.positions[kLeftHip] + skeleton.positions[kRightHip]);
+  lean.z() = 0.0;
+  return lean.dot(facing);
+}
+
 Skeleton orientedLike(const Skeleton& skeleton, const Skeleton& reference) {
   return labelledLike(skeleton, reference) ? skeleton : mirrored(skeleton);
 }

@@ -29,7 +29,20 @@ Skeleton withKneesBent(const Skeleton& skeleton, double forward) {
 LabellingCueParams backViewsOnly() {
   LabellingCueParams params;
   params.knee_flexion = 0.0;
+  params.trunk_lean = 0.0;
   return params;
+}
+
+// The neck, head, shoulders, elbows and hands moved `forward` m along the facing: a trunk bent
+// forward (negative: leaning back).
+Skeleton withTrunkBent(const Skeleton& skeleton, double forward) {
+  Skeleton bent = skeleton;
+  const Eigen::Vector3d shift = forward * facingDirection(skeleton);
+  for (int joint : {kHead, kNeck, kLeftShoulder, kRightShoulder, kLeftElbow, kRightElbow,
+                    kLeftHand, kRightHand}) {
+    bent.positions[joint] += shift;
+  }
+  return bent;
 }
 
 }  // namespace
@@ -65,6 +78,46 @@ TEST(LabellingCues, KneesBentForwardKeepTheLabellingAndBackwardMirrorIt) {
   EXPECT_FALSE(labelledLike(cues.references()[1], bent_backward));
   EXPECT_TRUE(labelledLike(cues.references()[1], bent));
   EXPECT_EQ(cues.counts().bent_knee_views, 2);
+}
+
+TEST(LabellingCues, ATrunkBentForwardKeepsTheLabellingAndBentBackMirrorsIt) {
+  const Skeleton person = walkingSkeleton(0.0);
+  const Skeleton bent = withTrunkBent(person, 0.35);
+  // By hand: the neck 0.35 m further along the facing, the hips unmoved; mirrored, the facing
+  // turns round and so does the lean.
+  EXPECT_NEAR(trunkLean(bent) - trunkLean(person), 0.35, 1e-9);
+  const Skeleton bent_back = mirrored(bent);
+  EXPECT_NEAR(trunkLean(bent_back), -trunkLean(bent), 1e-9);
+  ASSERT_LT(std::abs(trunkLean(person)), 0.1) << "the walker is upright";
+
+  LabellingCueParams trunk_only;
+  trunk_only.knee_flexion = 0.0;  // trunk_lean 0.25 m
+  LabellingCues cues(trunk_only);
+  cues.findReferences({&bent, &bent_back, &person, &bent},
+                      {sensorAt(bent, 20.0), sensorAt(bent_back, -20.0), sensorAt(person, 0.0),
+                       sensorAt(bent, 80.0)});
+  ASSERT_EQ(cues.references().size(), 2u);  // the upright one says nothing, the fourth is side-on
+  EXPECT_TRUE(labelledLike(cues.references()[0], bent));
+  EXPECT_TRUE(labelledLike(cues.references()[1], bent)) << "the one bent back is mirrored";
+  EXPECT_EQ(cues.counts().bent_trunk_views, 2);
+
+  // Knees bent backward under a trunk bent forward: the cues disagree, neither is taken; both
+  // forward: one reference.
+  LabellingCues both;  // knee_flexion 0.04 m, trunk_lean 0.25 m
+  const Skeleton disagreeing = withKneesBent(bent, -0.25);
+  ASSERT_LT(kneeFlexion(disagreeing), -0.04);
+  both.findReferences({&disagreeing}, {sensorAt(disagreeing, 10.0)});
+  EXPECT_TRUE(both.references().empty());
+  const Skeleton agreeing = withKneesBent(bent, 0.15);
+  both.findReferences({&agreeing}, {sensorAt(agreeing, 10.0)});
+  ASSERT_EQ(both.references().size(), 1u);
+  EXPECT_TRUE(labelledLike(both.references()[0], agreeing));
+
+  LabellingCueParams off = trunk_only;
+  off.trunk_lean = 0.0;
+  LabellingCues no_cue(off);
+  no_cue.findReferences({&bent_back}, {sensorAt(bent_back, 0.0)});
+  EXPECT_TRUE(no_cue.references().empty());
 }
 
 TEST(LabellingCues, VotesDecayAndMirrorALabellingOnTheFifthFrameOfOneBackView) {

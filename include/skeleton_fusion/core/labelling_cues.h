@@ -4,9 +4,12 @@
 //    sensor skeleton that faces more than back_view_angle away from its sensor is a back view
 //    NiTE kept in the true labelling.
 //  * Bent knees: knees bend forward, so a skeleton whose knees are both clearly bent forward is
-//    labelled as it is, one whose knees are both bent backward is mirrored. Views seen side-on
-//    are not judged (the depth of shoulders and hips decides the facing there, and NiTE's
-//    noise can turn it round).
+//    labelled as it is, one whose knees are both bent backward is mirrored.
+//  * A bent trunk: people bend forward far more than they lean back, so a skeleton whose neck
+//    is more than trunk_lean ahead of its hips is labelled as it is, one whose neck is as far
+//    behind them is mirrored. When the knees and the trunk disagree, neither is taken.
+//    Views seen side-on are not judged by the knees or the trunk (the depth of shoulders and
+//    hips decides the facing there, and NiTE's noise can turn it round).
 // Such skeletons are this frame's references: a hypothesis labelled against one pays
 // labelling_cost, and a labelling (the Kalman filter's) they keep contradicting is mirrored
 // once their votes, decayed frame by frame, exceed relabel_votes.
@@ -23,19 +26,21 @@ namespace skeleton_fusion::core {
 struct LabellingCueParams {
   double back_view_angle = 120.0;  // degrees, 90..180; 180 turns the back-view cue off
   double knee_flexion = 0.04;      // m along the facing; 0 turns the knee cue off
+  double trunk_lean = 0.25;        // m, the neck ahead of the hips along the facing; 0: off
   double side_on_angle = 60.0;     // degrees: a view within this of square to the torso is side-on
   double labelling_cost = 50.0;    // per hypothesis and reference it is labelled against
   double relabel_votes = 3.0;      // votes against a labelling that mirror it (4 frames of one view)
   double relabel_decay = 0.8;      // fraction of the votes kept from one frame to the next
-  // 1: once there is a labelling to follow, the knees are judged on the mean of the sensors'
-  // skeletons put in that labelling (a sensor's constant joint bias averages out) rather than
-  // on each sensor's skeleton; 0: on each.
+  // 1: once there is a labelling to follow, the knees and the trunk are judged on the mean of
+  // the sensors' skeletons put in that labelling (a sensor's constant joint bias averages out)
+  // rather than on each sensor's skeleton; 0: on each.
   double knees_of_consensus = 1.0;
 };
 
 struct LabellingCueCounts {
   long back_views = 0;       // sensor skeletons facing away from their sensor
   long bent_knee_views = 0;  // sensor skeletons labelled by their knees
+  long bent_trunk_views = 0; // sensor skeletons labelled by their trunk
   long relabellings = 0;     // labellings mirrored on the references' evidence
 };
 
@@ -64,8 +69,9 @@ class LabellingCues {
 
  private:
   LabellingCueParams params_;
-  // The knee cue on one skeleton: appends it (or its mirrored copy) when its knees say so.
-  void judgeKnees(const Skeleton& skeleton);
+  // The knee and trunk cues on one skeleton: appends it (or its mirrored copy) when its knees
+  // or its trunk say so, and they do not disagree.
+  void judgePosture(const Skeleton& skeleton);
 
   std::vector<Skeleton> references_;
   double votes_ = 0.0;

@@ -76,6 +76,12 @@ Eigen::Vector3d facingDirection(const Skeleton& skeleton);
 // says the skeleton is mirrored; one leg alone is not trusted (NiTE's knees are noisy).
 double kneeFlexion(const Skeleton& skeleton);
 
+// How far the trunk leans forward (m): the neck's horizontal offset from the hips' midpoint,
+// along facingDirection(); 0 when a joint is missing. People bend forward far more than they
+// lean back (bending to the floor, squatting, reaching), so a trunk leaning far "backward"
+// says the skeleton is mirrored.
+double trunkLean(const Skeleton& skeleton);
+
 // Mean Euclidean distance between the joints valid in both skeletons (NaN when none is).
 double meanJointDistance(const Skeleton& a, const Skeleton& b);
 
