@@ -675,7 +675,7 @@ void FusionRos::diagnoseFusion(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("latency p50 (ms)", 1e3 * latencies_.percentile(50));
   status.add("latency p99 (ms)", 1e3 * latencies_.percentile(99));
   status.add("latency max (ms)", 1e3 * latencies_.max());
-  status.add("sync window (ms)", 1e3 * grouper_->syncWindow());
+  status.add("sync window (ms)", 1e3 * window);
   status.add("complete groups", grouping.complete_groups);
   status.add("partial groups", grouping.partial_groups);
   status.add("late captures dropped", grouping.late_frames);

@@ -24,28 +24,29 @@
 // others), the one nearer the mean stamp of the group's other sensors is kept (in a group of
 // that sensor alone, the one held). The loser, if the older of the two or newer by less than
 // min_period (a flood's copy), is dropped (replaced_duplicates); if newer by more it is placed
-// again, outside that group, since it may be the next instant's. A faster sensor's in-between frame that arrives before any frame it could
-// pair with therefore comes out as a partial group of that sensor alone.
+// again, outside that group, since it may be the next instant's. A faster sensor's in-between
+// frame that arrives before any frame it could pair with therefore comes out as a partial
+// group of that sensor alone.
 //
 // Emission, in strictly increasing stamp order: the oldest open group goes out when it is
 // complete (every sensor not gone has a frame in it), when max_wait has passed since its first
 // frame arrived, when every missing sensor's frame is overdue (on the sensor's own cadence and
 // usual delay, its next frame is of a later instant, or should have arrived due_margin ago: a
-// frame lost on the way costs that, not max_wait), or when a newer group is complete (each sensor sends its frames in stamp
-// order, so nothing more can come for the older one). A sensor is gone once no frame of it has
-// arrived for gone_after (never-seen sensors count from the first call); from its next frame
-// on it is waited for again; a sensor the caller excludes (setExcluded) is gone until included
-// again. A frame is late (dropped, counted) when its stamp is not after
-// the newest emitted group's, or when it fits no open group and lies within the sync window
-// after that stamp (it belonged to that group; a duplicate if its sensor had a frame there). A stamp older than the newest seen by more than
-// max_jump_back (a bag looping) clears everything, then is grouped afresh.
+// frame lost on the way costs that, not max_wait), or when a newer group is complete (each
+// sensor sends its frames in stamp order, so nothing more can come for the older one). A
+// sensor is gone once no frame of it has arrived for gone_after (never-seen sensors count from
+// the first call); from its next frame on it is waited for again; a sensor the caller excludes
+// (setExcluded) is gone until included again. A frame is late (dropped, counted) when its
+// stamp is not after the newest emitted group's, or when it fits no open group and lies within
+// the sync window after that stamp (it belonged to that group; a duplicate if its sensor had a
+// frame there). A stamp older than the newest seen by more than max_jump_back (a bag looping)
+// clears everything, then is grouped afresh.
 //
 // Not thread-safe, no threads inside: the caller serialises add(), poll() and reset(). Call
 // poll() after each add() and on a timer, so that partial groups go out after max_wait.
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -56,17 +57,19 @@
 #include <utility>
 #include <vector>
 
+#include "skeleton_fusion/core/recent_samples.h"
+
 namespace skeleton_fusion::core {
 
 struct FrameGrouperParams {
   double sync_window = 0.0;  // s; 0: measured (the phases' arc plus phase_margin, see above)
   double phase_margin = 0.004;       // s, added to the phases' arc (stamp jitter)
-  double period_fraction = 0.9;      // of the period, the widest measured window (below 1: one frame per sensor)
+  double period_fraction = 0.9;      // of the period, the widest measured window (below 1)
   double initial_period = 1.0 / 30;  // s, assumed until the stamps tell
   double min_period = 1.0 / 200;     // s; a shorter interval between a sensor's frames is a flood's
   double max_period = 0.5;           // s; a longer one is a gap (frames lost, a sensor paused)
   double max_wait = 0.05;      // s of arrival clock after a group's first frame, then sent partial
-  double due_margin = 0.015;   // s after a missing sensor's frame was due (see below), then sent partial
+  double due_margin = 0.015;   // s after a missing sensor's frame was due, then sent partial
   double gone_after = 1.0;     // s of arrival clock; a sensor silent this long is not waited for
   double max_jump_back = 1.0;  // s; a stamp older than the newest seen by more resets
   size_t max_pending = 8;      // open groups at most, the oldest sent beyond (bounded memory)
@@ -190,7 +193,9 @@ class FrameGrouper {
   int sensorCount() const { return sensor_count_; }
   const Params& params() const { return params_; }
   // s; the window frames are grouped within now: sync_window, or the measured one.
-  double syncWindow() const { return params_.sync_window > 0.0 ? params_.sync_window : measured_window_; }
+  double syncWindow() const {
+    return params_.sync_window > 0.0 ? params_.sync_window : measured_window_;
+  }
   size_t openGroups() const { return open_.size(); }
   size_t readyGroups() const { return ready_.size(); }
   bool isGone(int sensor, double now) const {
@@ -208,16 +213,17 @@ class FrameGrouper {
     bool seen = false;
     double last_arrival = 0.0;
   };
-  static constexpr int kPeriodIntervals = 9;  // a sensor's recent intervals, for its period
-  struct SensorPeriod {  // periods kept through reset(): a bag loop does not change the rig's rate
+  static constexpr size_t kCadenceSamples = 9;  // a sensor's recent intervals and delays
+  // A sensor's cadence: its period and usual delay are the medians of its recent samples, once
+  // there are three. Intervals are kept through reset() (a bag loop does not change the rig's
+  // rate), delays are not (stamp - arrival changes with a loop).
+  struct SensorPeriod {
     bool has_stamp = false;
     double last_stamp = 0.0;
-    std::array<double, kPeriodIntervals> intervals{};
-    int count = 0, next = 0;
-    std::array<double, kPeriodIntervals> delays{};  // arrival - stamp of its recent frames
-    int delay_count = 0, next_delay = 0;
-    double period = 0.0;  // median of the intervals, once there are three
-    double delay = 0.0;   // median of the delays, once there are three
+    RecentSamples intervals{kCadenceSamples};  // s between its frames, periods only
+    RecentSamples delays{kCadenceSamples};     // s, arrival - stamp of its frames
+    bool knowsPeriod() const { return intervals.count() >= 3; }
+    double period() const { return intervals.percentile(50); }
   };
   struct Member {
     int sensor;
@@ -249,9 +255,9 @@ class FrameGrouper {
     open_.clear();
     ready_.clear();
     sensors_.assign(sensor_count_, SensorState());
-    for (SensorPeriod& period : periods_) {  // a loop keeps the rates, not stamp - arrival
+    for (SensorPeriod& period : periods_) {
       period.has_stamp = false;
-      period.delay_count = period.next_delay = 0;
+      period.delays.clear();
     }
     clock_started_ = false;
     has_newest_stamp_ = false;
@@ -264,22 +270,16 @@ class FrameGrouper {
     if (own.has_stamp) {
       const double interval = stamp - own.last_stamp;
       if (interval >= params_.min_period && interval <= params_.max_period) {
-        own.intervals[own.next] = interval;
-        own.next = (own.next + 1) % kPeriodIntervals;
-        own.count = std::min(own.count + 1, kPeriodIntervals);
-        if (own.count >= 3) own.period = median(own.intervals, own.count);
+        own.intervals.add(interval);
       }
     }
-    own.delays[own.next_delay] = arrival - stamp;
-    own.next_delay = (own.next_delay + 1) % kPeriodIntervals;
-    own.delay_count = std::min(own.delay_count + 1, kPeriodIntervals);
-    if (own.delay_count >= 3) own.delay = median(own.delays, own.delay_count);
+    own.delays.add(arrival - stamp);
     if (!own.has_stamp || stamp > own.last_stamp) own.last_stamp = stamp;
     own.has_stamp = true;
     if (params_.sync_window > 0.0) return;
     std::vector<double> sensor_periods;
     for (const SensorPeriod& period : periods_) {
-      if (period.count >= 3) sensor_periods.push_back(period.period);
+      if (period.knowsPeriod()) sensor_periods.push_back(period.period());
     }
     double rig_period = params_.initial_period;
     if (!sensor_periods.empty()) {
@@ -291,25 +291,20 @@ class FrameGrouper {
                                 phasesArc(rig_period) + params_.phase_margin);
   }
 
-  static double median(std::array<double, kPeriodIntervals> values, int count) {
-    std::sort(values.begin(), values.begin() + count);
-    return values[count / 2];
-  }
-
   // Whether `sensor`'s frame for `group` is no longer to be waited for at `now`: on its own
   // cadence (its newest stamp plus whole periods) its next frame is of a later instant than
   // the group's, or should have arrived (its usual delay) more than due_margin ago: lost on
   // the way (an Xtion dropping a frame). Unknown before three intervals and three delays.
   bool overdue(const OpenGroup& group, int sensor, double now) const {
     const SensorPeriod& own = periods_[sensor];
-    if (!own.has_stamp || own.count < 3 || own.delay_count < 3) return false;
-    const double start = group.earliest(), window = syncWindow();
-    double expected = own.last_stamp + own.period;
+    if (!own.has_stamp || !own.knowsPeriod() || own.delays.count() < 3) return false;
+    const double start = group.earliest(), window = syncWindow(), period = own.period();
+    double expected = own.last_stamp + period;
     if (expected < start - window) {
-      expected += std::ceil((start - window - expected) / own.period) * own.period;
+      expected += std::ceil((start - window - expected) / period) * period;
     }
     if (expected > start + window) return true;
-    return now > expected + own.delay + params_.due_margin;
+    return now > expected + own.delays.percentile(50) + params_.due_margin;
   }
 
   // The shortest arc of `period` holding the phases of the sensors heard lately (their newest
@@ -466,7 +461,8 @@ class FrameGrouper {
     if (now - front.opened_at >= params_.max_wait) return true;
     bool awaited = false;  // a sensor not gone whose frame may still come
     for (int sensor = 0; sensor < sensor_count_ && !awaited; ++sensor) {
-      awaited = !isGone(sensor, now) && front.memberOf(sensor) == nullptr && !overdue(front, sensor, now);
+      awaited = !isGone(sensor, now) && front.memberOf(sensor) == nullptr &&
+                !overdue(front, sensor, now);
     }
     if (!awaited) return true;
     for (size_t k = 1; k < open_.size(); ++k) {
